@@ -1,0 +1,25 @@
+cmake_minimum_required(VERSION 3.18)
+project(ttb VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_C_FLAGS_RELEASE "-O2")
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-Wall -Wextra)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
+
+# Models shipped with the project: models/<name>.lua, emitted into generated/.
+set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain)
+
+enable_testing()
+add_subdirectory(generator)
+add_subdirectory(runtime)
+add_subdirectory(tests)

@@ -1,0 +1,75 @@
+// cwriter.h: stage 4, straight-line C from the expression graph.
+//
+// A function body is a sequence of pieces: assignments of graph nodes to C
+// lvalues (roots) and verbatim C text. Across the body, a node used more than
+// once becomes one `const double tN`, each node is computed once, at its first
+// use, and later pieces refer to it by name. Parameter-level nodes are not
+// computed at all outside the precompute: they are read from the work array
+// w, where the precompute stores them (Work slots, shared by every function).
+#pragma once
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dag.h"
+
+namespace ttb {
+
+// Where each parameter-level node lives in w; grows as functions are written.
+class WorkSlots {
+ public:
+  explicit WorkSlots(int first) : first_(first) {}
+  int slot(int node);  // assigns a new one on first request
+  bool has(int node) const { return slots_.count(node) != 0; }
+  int at(int node) const { return slots_.at(node); }
+  int end() const { return first_ + int(order_.size()); }
+  const std::vector<int> &nodes() const { return order_; }  // in slot order
+
+ private:
+  int first_;
+  std::map<int, int> slots_;
+  std::vector<int> order_;
+};
+
+class FunctionWriter {
+ public:
+  // leaf(node) prints a leaf (parameter, time, state, acceleration).
+  // hoist: parameter-level nodes go to work slots (false inside the precompute).
+  FunctionWriter(const Dag &dag, WorkSlots &work, std::function<std::string(const Node &)> leaf,
+                 bool hoist);
+  void assign(const std::string &lvalue, int node);
+  // As assign, and later uses of node read lvalue (which must stay unchanged).
+  void assign_named(const std::string &lvalue, int node);
+  void text(const std::string &code, long operations = 0);
+  // Writes the body; roots must all be given first.
+  std::string body();
+  long operations() const { return ops_; }
+
+ private:
+  struct Piece {
+    bool is_text;
+    std::string code_or_lvalue;
+    int node;
+    bool names_node;
+  };
+  void count_uses(int node);
+  std::string ref(int node, std::string &out);
+  std::string expr(int node, std::string &out);
+  std::string child(int node, std::string &out, bool in_sum);
+
+  const Dag &dag_;
+  WorkSlots &work_;
+  std::function<std::string(const Node &)> leaf_;
+  bool hoist_;
+  std::vector<Piece> pieces_;
+  std::map<int, int> uses_;
+  std::map<int, std::string> names_;
+  int temps_ = 0;
+  long ops_ = 0;
+};
+
+// A double as a C literal that reads back to the same value.
+std::string c_number(double v);
+
+}  // namespace ttb

@@ -1,0 +1,20 @@
+// functions.h: the symbolic functions a model may use beyond GiNaC's own.
+//
+// span(x, a, b) is 1 for a <= x <= b and 0 elsewhere: it switches a moving
+// point's contribution on while the point is on a span. Its derivative is
+// taken as zero. That drops Dirac terms at x = a and x = b, which is exact
+// whenever the function it multiplies vanishes at both ends, as the modes of
+// a simply supported span do; building blocks only use it that way.
+#pragma once
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace ttb {
+DECLARE_FUNCTION_3P(span)
+}
+
+namespace ttb {
+// An expression as GiNaC prints it, for messages.
+std::string to_text(const GiNaC::ex &e);
+}

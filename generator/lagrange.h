@@ -1,0 +1,42 @@
+// lagrange.h: stage 2, the Euler–Lagrange equations of a Model.
+//
+//   L = T - V,  p_i = dT/dq'_i,
+//   M_ij = d p_i / d q'_j,
+//   f_i  = Q_i - dD/dq'_i + dL/dq_i - sum_k (dp_i/dq_k) q'_k - dp_i/dt,
+//   M(t, q) q'' = f(t, q, q'),   R = M q'' - f  (q'' as symbols),
+// with the time derivative total, so moving contacts bring their own terms.
+// Static equilibrium solves g(q) = dV/dq - Q(t, q, q' = 0) = 0, K = dg/dq.
+//
+// The mass matrix is also split as M = M0(p) + sum_k v_k v_k^T when the
+// kinetic energy is a constant part plus squares c (a . q' + b)^2 whose a
+// varies (v = sqrt(2c) a): a moving mass adds one such column per point.
+#pragma once
+#include <vector>
+
+#include "model.h"
+
+namespace ttb {
+
+using ExMatrix = std::vector<std::vector<GiNaC::ex>>;
+
+enum class MassKind { Constant = 0, Time = 1, State = 2 };  // as ttb_mass_kind
+
+struct Equations {
+  const Model *model = nullptr;
+  ExMatrix M;                       // nq x nq, symmetric
+  std::vector<GiNaC::ex> f;         // nq
+  std::vector<GiNaC::ex> R;         // nq, M q'' - f
+  MassKind mass_kind = MassKind::Constant;
+  bool low_rank = false;            // solve as M0 + V V^T
+  ExMatrix M0;                      // nq x nq, parameters only (when low_rank)
+  std::vector<std::vector<GiNaC::ex>> V;  // r columns of nq (when low_rank)
+  std::vector<GiNaC::ex> g;         // static residual, nq
+  ExMatrix K;                       // dg/dq
+};
+
+Equations derive(const Model &m);
+
+// The state vector x = [q, q'] as symbols, in order.
+std::vector<GiNaC::ex> state_symbols(const Model &m);
+
+}  // namespace ttb

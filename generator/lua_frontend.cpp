@@ -1,0 +1,700 @@
+// lua_frontend.cpp: the model language, symbolic expressions as Lua userdata.
+//
+// An expression is a full userdata holding a GiNaC::ex, with arithmetic
+// metamethods (after Lua's own lauxlib idiom: luaL_newmetatable, __gc).
+// Lua numbers become exact rationals (0.1 is 1/10), so emitted constants are
+// the ones the user wrote and generation is deterministic.
+#include "lua_frontend.h"
+
+#include <lua.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "errors.h"
+#include "functions.h"
+
+namespace ttb {
+using namespace GiNaC;
+
+namespace {
+
+const char *const EX_META = "ttb.ex";
+const char *const FRONTEND_KEY = "ttb.frontend";
+
+struct Frontend {
+  Model model;
+  std::string libdir;
+  std::string chunk;  // "@path" of the model file
+  std::map<std::string, SourcePlace> taken;  // every declared name, where
+  std::set<std::string> outputs;
+};
+
+Frontend &frontend(lua_State *L) {
+  lua_getfield(L, LUA_REGISTRYINDEX, FRONTEND_KEY);
+  auto *f = static_cast<Frontend *>(lua_touserdata(L, -1));
+  lua_pop(L, 1);
+  return *f;
+}
+
+// The innermost Lua line running now, and the model file's line when the
+// innermost one lies in a building block.
+SourcePlace place(lua_State *L) {
+  lua_Debug ar;
+  std::string inner, user;
+  const std::string &chunk = frontend(L).chunk;
+  for (int level = 0; lua_getstack(L, level, &ar); ++level) {
+    lua_getinfo(L, "Sl", &ar);
+    if (ar.currentline <= 0) continue;
+    std::string here = std::string(ar.source[0] == '@' ? ar.source + 1 : ar.short_src) + ":" +
+                       std::to_string(ar.currentline);
+    if (inner.empty()) inner = here;
+    if (chunk == ar.source) {
+      user = here;
+      break;
+    }
+  }
+  if (inner.empty()) return frontend(L).model.source;
+  if (user.empty() || user == inner) return inner;
+  return inner + " (called from " + user + ")";
+}
+
+// An error in the model file. Thrown as a C++ exception so that destructors
+// run; guard<> turns it into a Lua error once no C++ object is alive.
+struct ModelError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+[[noreturn]] void fail(lua_State *L, const std::string &msg) {
+  throw ModelError(place(L) + ": " + msg);
+}
+
+// Every C function Lua calls runs through guard: a C++ exception (ours, or
+// GiNaC's, e.g. a division by zero) must not cross Lua's longjmp frames.
+template <lua_CFunction F>
+int guard(lua_State *L) {
+  {
+    std::string message;
+    try {
+      return F(L);
+    } catch (const ModelError &e) {
+      message = e.what();
+    } catch (const std::exception &e) {
+      message = place(L) + ": " + e.what();
+    }
+    lua_pushstring(L, message.c_str());
+  }
+  return lua_error(L);
+}
+
+bool valid_name(const std::string &s) {
+  if (s.empty() || !(std::isalpha((unsigned char)s[0]) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) { return std::isalnum((unsigned char)c) || c == '_'; });
+}
+
+// Shortest decimal that reads back as v, as an exact rational.
+ex exact_number(double v) {
+  char buf[64];
+  for (int prec = 1; prec <= 17; ++prec) {
+    std::snprintf(buf, sizeof buf, "%.*e", prec - 1, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  const char *e = std::strchr(buf, 'e');
+  long exponent = std::strtol(e + 1, nullptr, 10);
+  std::string digits;
+  bool negative = buf[0] == '-';
+  for (const char *c = buf; c < e; ++c)
+    if (std::isdigit((unsigned char)*c)) digits += *c;
+  exponent -= long(digits.size()) - 1;
+  numeric mant(digits.c_str());
+  numeric value = mant * pow(numeric(10), numeric(exponent));
+  return negative ? ex(-value) : ex(value);
+}
+
+ex *test_ex(lua_State *L, int i) { return static_cast<ex *>(luaL_testudata(L, i, EX_META)); }
+
+void push_ex(lua_State *L, const ex &e) {
+  void *mem = lua_newuserdatauv(L, sizeof(ex), 0);
+  new (mem) ex(e);
+  luaL_setmetatable(L, EX_META);
+}
+
+ex to_ex(lua_State *L, int i, const char *what) {
+  if (lua_type(L, i) == LUA_TNUMBER) {
+    if (lua_isinteger(L, i)) return numeric(long(lua_tointeger(L, i)));
+    double v = lua_tonumber(L, i);
+    if (!std::isfinite(v)) fail(L, std::string(what) + " is not a finite number");
+    return exact_number(v);
+  }
+  if (ex *e = test_ex(L, i)) return *e;
+  fail(L, std::string(what) + " must be an expression or a number, not a " + luaL_typename(L, i));
+}
+
+// Symbol sets of the model, to classify what an expression depends on.
+struct Dependence {
+  bool q = false, qd = false, qdd = false, t = false;
+  bool any_state() const { return q || qd || qdd || t; }
+};
+
+Dependence depends(const Model &m, const ex &e) {
+  Dependence d;
+  for (const Coord &c : m.coords) {
+    d.q = d.q || e.has(c.q);
+    d.qd = d.qd || e.has(c.qd);
+    d.qdd = d.qdd || e.has(c.qdd);
+  }
+  d.t = e.has(m.t);
+  return d;
+}
+
+ex total_derivative(const Model &m, const ex &e) {
+  ex r = e.diff(m.t);
+  for (const Coord &c : m.coords) {
+    if (e.has(c.q)) r += e.diff(c.q) * c.qd;
+    if (e.has(c.qd)) r += e.diff(c.qd) * c.qdd;
+  }
+  return r;
+}
+
+// ---- expression metamethods ----
+
+int ex_gc(lua_State *L) {
+  static_cast<ex *>(luaL_checkudata(L, 1, EX_META))->~ex();
+  return 0;
+}
+
+int ex_tostring(lua_State *L) {
+  std::ostringstream s;
+  s << *static_cast<ex *>(luaL_checkudata(L, 1, EX_META));
+  lua_pushstring(L, s.str().c_str());
+  return 1;
+}
+
+template <typename Op>
+int ex_binary(lua_State *L) {
+  push_ex(L, Op()(to_ex(L, 1, "left operand"), to_ex(L, 2, "right operand")));
+  return 1;
+}
+
+struct Add { ex operator()(const ex &a, const ex &b) { return a + b; } };
+struct Sub { ex operator()(const ex &a, const ex &b) { return a - b; } };
+struct Mul { ex operator()(const ex &a, const ex &b) { return a * b; } };
+struct Div { ex operator()(const ex &a, const ex &b) { return a / b; } };
+struct Pow { ex operator()(const ex &a, const ex &b) { return pow(a, b); } };
+
+int ex_unm(lua_State *L) {
+  push_ex(L, -to_ex(L, 1, "operand"));
+  return 1;
+}
+
+int ex_compare(lua_State *L) {
+  fail(L, "symbolic expressions cannot be compared with < or <=; "
+          "use span(x, a, b) for a condition on a position");
+}
+
+// ---- mathematical functions: numbers stay numbers, expressions stay symbolic ----
+
+template <ex (*F)(const ex &), double (*N)(double)>
+int math1(lua_State *L) {
+  if (lua_type(L, 1) == LUA_TNUMBER) {
+    lua_pushnumber(L, N(lua_tonumber(L, 1)));
+  } else {
+    push_ex(L, F(to_ex(L, 1, "argument")));
+  }
+  return 1;
+}
+
+ex ex_sin(const ex &x) { return sin(x); }
+ex ex_cos(const ex &x) { return cos(x); }
+ex ex_tan(const ex &x) { return tan(x); }
+ex ex_exp(const ex &x) { return exp(x); }
+ex ex_log(const ex &x) { return log(x); }
+ex ex_sqrt(const ex &x) { return sqrt(x); }
+ex ex_abs(const ex &x) { return abs(x); }
+ex ex_sinh(const ex &x) { return sinh(x); }
+ex ex_cosh(const ex &x) { return cosh(x); }
+ex ex_atan(const ex &x) { return atan(x); }
+double n_sin(double x) { return std::sin(x); }
+double n_cos(double x) { return std::cos(x); }
+double n_tan(double x) { return std::tan(x); }
+double n_exp(double x) { return std::exp(x); }
+double n_log(double x) { return std::log(x); }
+double n_sqrt(double x) { return std::sqrt(x); }
+double n_abs(double x) { return std::fabs(x); }
+double n_sinh(double x) { return std::sinh(x); }
+double n_cosh(double x) { return std::cosh(x); }
+double n_atan(double x) { return std::atan(x); }
+
+int l_span(lua_State *L) {
+  push_ex(L, span(to_ex(L, 1, "position"), to_ex(L, 2, "start"), to_ex(L, 3, "end")));
+  return 1;
+}
+
+// ---- the model language ----
+
+void claim_name(lua_State *L, const std::string &name, const char *kind) {
+  Frontend &f = frontend(L);
+  if (!valid_name(name))
+    fail(L, std::string(kind) + " name '" + name + "' is not an identifier (letters, digits, _)");
+  auto it = f.taken.find(name);
+  if (it != f.taken.end()) fail(L, "'" + name + "' is already declared at " + it->second);
+  f.taken[name] = place(L);
+}
+
+std::string opt_string(lua_State *L, int tbl, int index, const std::string &what) {
+  lua_rawgeti(L, tbl, index);
+  std::string r;
+  if (lua_type(L, -1) == LUA_TSTRING) {
+    r = lua_tostring(L, -1);
+  } else if (!lua_isnil(L, -1)) {
+    fail(L, what + " must be a string");
+  }
+  lua_pop(L, 1);
+  return r;
+}
+
+int param_missing(lua_State *L) {
+  fail(L, std::string("unknown parameter '") + luaL_checkstring(L, 2) + "'");
+}
+
+// params { name = { default, "unit", "meaning", fit = true }, ... }
+// Returns a table of parameter symbols; a misspelt field is an error.
+int l_params(lua_State *L) {
+  luaL_checktype(L, 1, LUA_TTABLE);
+  Frontend &f = frontend(L);
+  std::vector<std::string> names;
+  lua_pushnil(L);
+  while (lua_next(L, 1)) {
+    if (lua_type(L, -2) != LUA_TSTRING) fail(L, "params: every key must be a parameter name");
+    names.push_back(lua_tostring(L, -2));
+    lua_pop(L, 1);
+  }
+  std::sort(names.begin(), names.end());  // pairs() order is not deterministic
+  lua_newtable(L);
+  int result = lua_gettop(L);
+  for (const std::string &name : names) {
+    claim_name(L, name, "parameter");
+    lua_getfield(L, 1, name.c_str());
+    int spec = lua_gettop(L);
+    Param p;
+    p.name = name;
+    p.where = place(L);
+    if (lua_type(L, spec) == LUA_TNUMBER) {
+      p.value = lua_tonumber(L, spec);
+    } else if (lua_type(L, spec) == LUA_TTABLE) {
+      lua_rawgeti(L, spec, 1);
+      if (lua_type(L, -1) != LUA_TNUMBER)
+        fail(L, "parameter '" + name + "': its first entry, the default value, must be a number");
+      p.value = lua_tonumber(L, -1);
+      lua_pop(L, 1);
+      p.unit = opt_string(L, spec, 2, "parameter '" + name + "': the unit");
+      p.meaning = opt_string(L, spec, 3, "parameter '" + name + "': the meaning");
+      lua_getfield(L, spec, "fit");
+      p.fit = lua_toboolean(L, -1);
+      lua_pop(L, 1);
+    } else {
+      fail(L, "parameter '" + name + "' must be { default, unit, meaning }");
+    }
+    if (!std::isfinite(p.value)) fail(L, "parameter '" + name + "': default is not finite");
+    p.sym = realsymbol(name);
+    f.model.params.push_back(p);
+    push_ex(L, p.sym);
+    lua_setfield(L, result, name.c_str());
+    lua_pop(L, 1);
+  }
+  lua_newtable(L);
+  lua_pushcfunction(L, guard<param_missing>);
+  lua_setfield(L, -2, "__index");
+  lua_setmetatable(L, result);
+  return 1;
+}
+
+// coord("name", "unit") -> the coordinate q; dot(q) is its velocity.
+int l_coord(lua_State *L) {
+  std::string name = luaL_checkstring(L, 1);
+  claim_name(L, name, "coordinate");
+  Frontend &f = frontend(L);
+  Coord c;
+  c.name = name;
+  c.unit = luaL_optstring(L, 2, "");
+  c.where = place(L);
+  c.q = realsymbol(name);
+  c.qd = realsymbol("d" + name);
+  c.qdd = realsymbol("dd" + name);
+  f.model.coords.push_back(c);
+  f.model.Q.push_back(0);
+  push_ex(L, c.q);
+  return 1;
+}
+
+int l_dot(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "dot's argument");
+  if (depends(f.model, e).qdd) fail(L, "dot: the argument already holds accelerations");
+  push_ex(L, total_derivative(f.model, e));
+  return 1;
+}
+
+int l_ddot(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "ddot's argument");
+  if (depends(f.model, e).qd || depends(f.model, e).qdd)
+    fail(L, "ddot: the argument must be a position expression (no velocities)");
+  push_ex(L, total_derivative(f.model, total_derivative(f.model, e)));
+  return 1;
+}
+
+// True when e, scaled velocities s*q', is a polynomial of degree <= 2 in s.
+bool at_most_quadratic_in_velocities(const Model &m, const ex &e) {
+  realsymbol s("s");
+  exmap scale;
+  for (const Coord &c : m.coords) scale[c.qd] = s * c.qd;
+  ex es = e.subs(scale);
+  return es.diff(s, 3).expand().is_zero();
+}
+
+int l_kinetic(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "kinetic energy");
+  Dependence d = depends(f.model, e);
+  if (d.qdd) fail(L, "kinetic energy must not hold accelerations");
+  if (!at_most_quadratic_in_velocities(f.model, e))
+    fail(L, "kinetic energy is of degree higher than two in the velocities");
+  f.model.kinetic.push_back({e, place(L)});
+  return 0;
+}
+
+int l_potential(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "potential energy");
+  Dependence d = depends(f.model, e);
+  if (d.qd || d.qdd) fail(L, "potential energy must not depend on velocities or accelerations");
+  f.model.V += e;
+  return 0;
+}
+
+int l_dissipation(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "dissipation function");
+  if (depends(f.model, e).qdd) fail(L, "dissipation function must not hold accelerations");
+  if (!at_most_quadratic_in_velocities(f.model, e))
+    fail(L, "Rayleigh dissipation is of degree higher than two in the velocities");
+  f.model.D += e;
+  return 0;
+}
+
+// load(F, e): a force F acting along the displacement e of a point;
+// its generalised forces are F de/dq.
+int l_load(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex F = to_ex(L, 1, "force");
+  ex e = to_ex(L, 2, "displacement");
+  if (depends(f.model, F).qdd) fail(L, "load: the force must not hold accelerations");
+  Dependence de = depends(f.model, e);
+  if (de.qd || de.qdd) fail(L, "load: the displacement must be a position expression");
+  for (size_t i = 0; i < f.model.coords.size(); ++i)
+    if (e.has(f.model.coords[i].q)) f.model.Q[i] += F * e.diff(f.model.coords[i].q);
+  return 0;
+}
+
+int coord_index(lua_State *L, int i) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, i, "coordinate");
+  for (size_t k = 0; k < f.model.coords.size(); ++k)
+    if (e.is_equal(f.model.coords[k].q)) return int(k);
+  fail(L, "expected a coordinate made by coord()");
+}
+
+// force(q, F): generalised force F on coordinate q.
+int l_force(lua_State *L) {
+  Frontend &f = frontend(L);
+  int k = coord_index(L, 1);
+  ex F = to_ex(L, 2, "force");
+  if (depends(f.model, F).qdd) fail(L, "force must not hold accelerations");
+  f.model.Q[k] += F;
+  return 0;
+}
+
+// output("name", e, "unit", { relative = true })
+int l_output(lua_State *L) {
+  Frontend &f = frontend(L);
+  std::string name = luaL_checkstring(L, 1);
+  if (!valid_name(name)) fail(L, "output name '" + name + "' is not an identifier");
+  if (f.outputs.count(name)) fail(L, "output '" + name + "' is declared twice");
+  Output o;
+  o.name = name;
+  o.value = to_ex(L, 2, "output");
+  o.unit = luaL_optstring(L, 3, "");
+  o.where = place(L);
+  if (lua_istable(L, 4)) {
+    lua_getfield(L, 4, "relative");
+    o.relative = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+  }
+  f.model.outputs.push_back(o);
+  f.outputs.insert(name);
+  return 0;
+}
+
+int l_duration(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "duration");
+  if (depends(f.model, e).any_state()) fail(L, "duration must depend on parameters only");
+  f.model.duration = e;
+  f.model.has_duration = true;
+  return 0;
+}
+
+int l_is_parameter(lua_State *L) {
+  Frontend &f = frontend(L);
+  if (lua_type(L, 1) == LUA_TNUMBER) {
+    lua_pushboolean(L, 1);
+  } else {
+    lua_pushboolean(L, !depends(f.model, to_ex(L, 1, "argument")).any_state());
+  }
+  return 1;
+}
+
+// value(e): the number e takes at the parameter defaults, or nil when it
+// depends on coordinates or time.
+int l_value(lua_State *L) {
+  Frontend &f = frontend(L);
+  if (lua_type(L, 1) == LUA_TNUMBER) {
+    lua_pushvalue(L, 1);
+    return 1;
+  }
+  ex e = to_ex(L, 1, "argument");
+  if (depends(f.model, e).any_state()) {
+    lua_pushnil(L);
+    return 1;
+  }
+  ex v = e.subs(default_values(f.model)).evalf();
+  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real()) {
+    lua_pushnil(L);
+  } else {
+    lua_pushnumber(L, ex_to<numeric>(v).to_double());
+  }
+  return 1;
+}
+
+// Names of parameters in e, for messages.
+int l_parameters_in(lua_State *L) {
+  Frontend &f = frontend(L);
+  ex e = to_ex(L, 1, "argument");
+  lua_newtable(L);
+  int n = 0;
+  for (const Param &p : f.model.params)
+    if (e.has(p.sym)) {
+      lua_pushstring(L, p.name.c_str());
+      lua_rawseti(L, -2, ++n);
+    }
+  return 1;
+}
+
+// fail("message"): a model error at the current line, for building blocks.
+int l_fail(lua_State *L) { fail(L, luaL_checkstring(L, 1)); }
+
+// ---- sandbox ----
+
+int env_index(lua_State *L) {
+  fail(L, std::string("unknown name '") + luaL_checkstring(L, 2) + "'");
+}
+
+int env_newindex(lua_State *L) {
+  fail(L, std::string("assignment to undeclared global '") + luaL_checkstring(L, 2) +
+              "': declare it local");
+}
+
+// Load and run a chunk from path with the sandbox as _ENV; leaves its results.
+int run_sandboxed(lua_State *L, const std::string &path, int nresults) {
+  if (luaL_loadfilex(L, path.c_str(), "t") != LUA_OK) lua_error(L);
+  lua_getfield(L, LUA_REGISTRYINDEX, "ttb.env");
+  lua_setupvalue(L, -2, 1);
+  lua_call(L, 0, nresults);
+  return nresults;
+}
+
+// require "ttb.name": only the project's building blocks, loaded once.
+int l_require(lua_State *L) {
+  std::string name = luaL_checkstring(L, 1);
+  bool ok = name.rfind("ttb.", 0) == 0 && valid_name(name.substr(4));
+  if (!ok) fail(L, "require: only the building blocks 'ttb.<name>' can be loaded, not '" + name + "'");
+  lua_getfield(L, LUA_REGISTRYINDEX, "ttb.loaded");
+  lua_getfield(L, -1, name.c_str());
+  if (!lua_isnil(L, -1)) return 1;
+  lua_pop(L, 1);
+  std::string path = frontend(L).libdir + "/ttb/" + name.substr(4) + ".lua";
+  if (!std::ifstream(path)) fail(L, "require: no building block '" + name + "' (" + path + ")");
+  run_sandboxed(L, path, 1);
+  if (lua_isnil(L, -1)) {
+    lua_pop(L, 1);
+    lua_pushboolean(L, 1);
+  }
+  lua_pushvalue(L, -1);
+  lua_setfield(L, -3, name.c_str());
+  return 1;
+}
+
+int l_print(lua_State *L) {
+  int n = lua_gettop(L);
+  for (int i = 1; i <= n; ++i) {
+    std::fputs(luaL_tolstring(L, i, nullptr), stderr);
+    lua_pop(L, 1);
+    std::fputc(i < n ? '\t' : '\n', stderr);
+  }
+  return 0;
+}
+
+// A fresh copy of a standard library table, without the names listed.
+void copy_library(lua_State *L, int env, const char *lib, std::initializer_list<const char *> drop) {
+  lua_getglobal(L, lib);
+  lua_newtable(L);
+  lua_pushnil(L);
+  while (lua_next(L, -3)) {
+    lua_pushvalue(L, -2);
+    lua_insert(L, -2);
+    lua_settable(L, -4);
+  }
+  for (const char *d : drop) {
+    lua_pushnil(L);
+    lua_setfield(L, -2, d);
+  }
+  lua_setfield(L, env, lib);
+  lua_pop(L, 1);
+}
+
+void build_sandbox(lua_State *L, Frontend &f) {
+  lua_newtable(L);
+  int env = lua_gettop(L);
+  for (const char *name : {"assert", "error", "ipairs", "pairs", "next", "select", "tonumber",
+                           "tostring", "type", "rawequal", "rawget", "rawlen", "setmetatable",
+                           "getmetatable", "pcall"}) {
+    lua_getglobal(L, name);
+    lua_setfield(L, env, name);
+  }
+  copy_library(L, env, "math", {"random", "randomseed"});
+  copy_library(L, env, "string", {"dump"});
+  copy_library(L, env, "table", {});
+  lua_getglobal(L, "table");
+  lua_getfield(L, -1, "unpack");
+  lua_setfield(L, env, "unpack");
+  lua_pop(L, 1);
+
+  const luaL_Reg language[] = {
+      {"params", guard<l_params>},         {"coord", guard<l_coord>},
+      {"dot", guard<l_dot>},               {"ddot", guard<l_ddot>},
+      {"kinetic", guard<l_kinetic>},       {"potential", guard<l_potential>},
+      {"dissipation", guard<l_dissipation>}, {"load", guard<l_load>},
+      {"force", guard<l_force>},           {"output", guard<l_output>},
+      {"duration", guard<l_duration>},     {"is_parameter", guard<l_is_parameter>},
+      {"value", guard<l_value>},           {"parameters_in", guard<l_parameters_in>},
+      {"require", guard<l_require>},       {"print", guard<l_print>},
+      {"span", guard<l_span>},            {"fail", guard<l_fail>},
+      {"sin", guard<math1<ex_sin, n_sin>>},    {"cos", guard<math1<ex_cos, n_cos>>},
+      {"tan", guard<math1<ex_tan, n_tan>>},    {"exp", guard<math1<ex_exp, n_exp>>},
+      {"log", guard<math1<ex_log, n_log>>},    {"sqrt", guard<math1<ex_sqrt, n_sqrt>>},
+      {"abs", guard<math1<ex_abs, n_abs>>},    {"sinh", guard<math1<ex_sinh, n_sinh>>},
+      {"cosh", guard<math1<ex_cosh, n_cosh>>}, {"atan", guard<math1<ex_atan, n_atan>>},
+      {nullptr, nullptr}};
+  luaL_setfuncs(L, language, 0);
+  push_ex(L, Pi);
+  lua_setfield(L, env, "pi");
+  push_ex(L, f.model.t);
+  lua_setfield(L, env, "t");
+
+  lua_newtable(L);
+  lua_pushcfunction(L, guard<env_index>);
+  lua_setfield(L, -2, "__index");
+  lua_pushcfunction(L, guard<env_newindex>);
+  lua_setfield(L, -2, "__newindex");
+  lua_setmetatable(L, env);
+  lua_setfield(L, LUA_REGISTRYINDEX, "ttb.env");
+  lua_newtable(L);
+  lua_setfield(L, LUA_REGISTRYINDEX, "ttb.loaded");
+}
+
+void register_expressions(lua_State *L) {
+  luaL_newmetatable(L, EX_META);
+  const luaL_Reg meta[] = {{"__gc", guard<ex_gc>},           {"__tostring", guard<ex_tostring>},
+                           {"__add", guard<ex_binary<Add>>}, {"__sub", guard<ex_binary<Sub>>},
+                           {"__mul", guard<ex_binary<Mul>>}, {"__div", guard<ex_binary<Div>>},
+                           {"__pow", guard<ex_binary<Pow>>}, {"__unm", guard<ex_unm>},
+                           {"__lt", guard<ex_compare>},      {"__le", guard<ex_compare>},
+                           {nullptr, nullptr}};
+  luaL_setfuncs(L, meta, 0);
+  lua_pop(L, 1);
+}
+
+// The prelude (ttb/prelude.lua) returns the building blocks every model sees
+// without require: spring, gravity, include, ...
+void install_prelude(lua_State *L) {
+  std::string path = frontend(L).libdir + "/ttb/prelude.lua";
+  run_sandboxed(L, path, 1);
+  lua_getfield(L, LUA_REGISTRYINDEX, "ttb.env");
+  lua_pushnil(L);
+  while (lua_next(L, -3)) {
+    lua_pushvalue(L, -2);
+    lua_insert(L, -2);
+    lua_rawset(L, -4);
+  }
+  lua_pop(L, 2);
+}
+
+int load_protected(lua_State *L) {
+  Frontend *f = static_cast<Frontend *>(lua_touserdata(L, 1));
+  luaL_openlibs(L);
+  register_expressions(L);
+  build_sandbox(L, *f);
+  install_prelude(L);
+  run_sandboxed(L, f->model.source, 0);
+  return 0;
+}
+
+std::string model_name(const std::string &path) {
+  std::string base = path.substr(path.find_last_of('/') + 1);
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".lua") == 0)
+    base.resize(base.size() - 4);
+  return base;
+}
+
+}  // namespace
+
+exmap default_values(const Model &m) {
+  exmap values;
+  for (const Param &p : m.params) values[p.sym] = exact_number(p.value);
+  return values;
+}
+
+Model load_model(const std::string &path, const std::string &libdir) {
+  if (!std::ifstream(path)) throw Error(path + ": cannot open the model file");
+  Frontend f;
+  f.model.source = path;
+  f.model.name = model_name(path);
+  if (!valid_name(f.model.name))
+    throw Error(path + ": the file name must be an identifier, it names the model's C symbols");
+  f.libdir = libdir;
+  f.chunk = "@" + path;
+
+  lua_State *L = luaL_newstate();
+  if (!L) throw Error("cannot create a Lua state");
+  lua_pushlightuserdata(L, &f);
+  lua_setfield(L, LUA_REGISTRYINDEX, FRONTEND_KEY);
+  lua_pushcfunction(L, guard<load_protected>);
+  lua_pushlightuserdata(L, &f);
+  int status = lua_pcall(L, 1, 0, 0);
+  std::string message = status == LUA_OK ? "" : (lua_tostring(L, -1) ? lua_tostring(L, -1) : "error");
+  lua_close(L);
+  if (status != LUA_OK) throw Error(message);
+  if (f.model.coords.empty()) throw Error(path + ": the model declares no coordinate");
+  if (f.model.kinetic.empty()) throw Error(path + ": the model has no kinetic energy");
+  return std::move(f.model);
+}
+
+}  // namespace ttb

@@ -1,0 +1,169 @@
+// ttbgen: the model compiler. One pipeline of named stages:
+//   load (Lua model file -> Model)  ->  derive (Euler–Lagrange)  ->
+//   optimise and emit (C source and header)  ->  verify (compile, check).
+// Usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]
+#include <dirent.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "emit.h"
+#include "errors.h"
+#include "lagrange.h"
+#include "lua_frontend.h"
+#include "verify.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+std::string read_file(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ttb::Error(path + ": cannot read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// FNV-1a 64 over the model file and every building block: the emitted code
+// depends on nothing else but the generator itself.
+std::string source_hash(const std::string &model, const std::string &libdir) {
+  std::vector<std::string> files{model};
+  std::string blocks = libdir + "/ttb";
+  if (DIR *d = opendir(blocks.c_str())) {
+    while (dirent *e = readdir(d)) {
+      std::string n = e->d_name;
+      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".lua") == 0) files.push_back(blocks + "/" + n);
+    }
+    closedir(d);
+  }
+  std::sort(files.begin() + 1, files.end());
+  unsigned long long h = 1469598103934665603ULL;
+  for (const std::string &f : files)
+    for (unsigned char c : read_file(f)) h = (h ^ c) * 1099511628211ULL;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
+void write_atomically(const std::string &path, const std::string &text) {
+  std::string tmp = path + ".tmp" + std::to_string(getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw ttb::Error(path + ": cannot write");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw ttb::Error(path + ": cannot replace: " + std::strerror(errno));
+  }
+}
+
+// The model's path as the banner names it: models/<file> for a shipped
+// model, whatever the working directory, so that generated/ is reproducible.
+std::string display_source(const std::string &path, const std::string &libdir) {
+  char a[4096], b[4096];
+  std::string dir = path.substr(0, path.find_last_of('/') == std::string::npos ? 0 : path.find_last_of('/'));
+  if (dir.empty()) dir = ".";
+  if (realpath(dir.c_str(), a) && realpath(libdir.c_str(), b) && std::strcmp(a, b) == 0)
+    return "models/" + path.substr(path.find_last_of('/') + 1);
+  return path;
+}
+
+int usage() {
+  std::cerr << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]\n"
+               "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
+               "  --so           keep the verified shared object DIR/<model>.so\n"
+               "  --lib LIBDIR   building-block library (holds ttb/*.lua), default " TTB_MODELS_DIR "\n"
+               "  --include DIR  folder of ttb_model.h, default " TTB_RUNTIME_DIR "\n";
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char **argv) {
+  std::string model_path, out_dir, libdir = TTB_MODELS_DIR, include_dir = TTB_RUNTIME_DIR;
+  bool keep_so = false;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
+    else if (a == "--lib" && i + 1 < argc) libdir = argv[++i];
+    else if (a == "--include" && i + 1 < argc) include_dir = argv[++i];
+    else if (a == "--so") keep_so = true;
+    else if (a == "-h" || a == "--help") return usage();
+    else if (model_path.empty() && a[0] != '-') model_path = a;
+    else return usage();
+  }
+  if (model_path.empty() || out_dir.empty()) return usage();
+  try {
+    auto t0 = Clock::now();
+    ttb::Model model = ttb::load_model(model_path, libdir);
+    model.source = display_source(model_path, libdir);
+    double t_load = seconds_since(t0);
+
+    auto t1 = Clock::now();
+    ttb::Equations eq = ttb::derive(model);
+    double t_derive = seconds_since(t1);
+
+    auto t2 = Clock::now();
+    std::string hash = source_hash(model_path, libdir);
+    ttb::EmittedModel code = ttb::emit_model(model, eq, hash);
+    std::string base = out_dir + "/" + model.name;
+    write_atomically(base + ".h", code.header);
+    write_atomically(base + ".c", code.source);
+    double t_emit = seconds_since(t2);
+
+    auto t3 = Clock::now();
+    ttb::VerifyOptions vo;
+    vo.c_file = base + ".c";
+    vo.include_dir = include_dir;
+    char tmpl[] = "/tmp/ttbgen-XXXXXX";
+    int fd = keep_so ? -1 : mkstemp(tmpl);
+    if (fd >= 0) close(fd);
+    vo.so_file = keep_so ? base + ".so.tmp" + std::to_string(getpid()) : std::string(tmpl);
+    std::string report;
+    try {
+      report = ttb::verify_model(model, eq, vo);
+    } catch (...) {
+      std::remove(vo.so_file.c_str());
+      throw;
+    }
+    if (keep_so) {
+      std::rename(vo.so_file.c_str(), (base + ".so").c_str());
+    } else {
+      std::remove(vo.so_file.c_str());
+    }
+    double t_verify = seconds_since(t3);
+
+    std::printf("ttbgen: %s: %zu coordinates, %zu parameters, %zu outputs, mass %s%s\n",
+                model.name.c_str(), model.coords.size(), model.params.size(), model.outputs.size(),
+                eq.mass_kind == ttb::MassKind::Constant ? "constant"
+                : eq.mass_kind == ttb::MassKind::Time   ? "time-dependent"
+                                                        : "state-dependent",
+                eq.low_rank ? (" (M0 + V V^T, rank " + std::to_string(eq.V.size()) + ")").c_str() : "");
+    std::printf("ttbgen: operations:");
+    for (auto &[fn, ops] : code.operations) std::printf(" %s %ld,", fn.c_str(), ops);
+    std::printf(" work %d\n", code.nwork);
+    std::printf("ttbgen: %s\n", report.c_str());
+    std::printf("ttbgen: time: load %.3f s, derive %.3f s, emit %.3f s, verify %.3f s, total %.3f s\n",
+                t_load, t_derive, t_emit, t_verify, seconds_since(t0));
+    return 0;
+  } catch (const ttb::Error &e) {
+    std::fprintf(stderr, "ttbgen: %s\n", e.what());
+    return 1;
+  } catch (const std::exception &e) {
+    std::fprintf(stderr, "ttbgen: %s: %s\n", model_path.c_str(), e.what());
+    return 1;
+  }
+}

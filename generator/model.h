@@ -1,0 +1,67 @@
+// model.h: a model as the Lua front end leaves it, before any derivation.
+//
+// Everything is a GiNaC expression in the symbols below: parameters p, time t,
+// coordinates q, velocities q' and accelerations q'' (the last only in outputs).
+// The Lagrangian stages read this and nothing of Lua.
+#pragma once
+#include <ginac/ginac.h>
+#include <string>
+#include <vector>
+
+namespace ttb {
+
+// A place in a model file ("models/three_mass.lua:12"), for error messages.
+using SourcePlace = std::string;
+
+struct Param {
+  std::string name, unit, meaning;
+  double value = 0;     // default
+  bool fit = false;     // marked for fitting: gets a column of dF/dp
+  SourcePlace where;
+  GiNaC::realsymbol sym;
+};
+
+struct Coord {
+  std::string name, unit;
+  SourcePlace where;
+  GiNaC::realsymbol q, qd, qdd;
+};
+
+struct Output {
+  std::string name, unit;
+  SourcePlace where;
+  GiNaC::ex value;
+  bool relative = false;  // reported as change from its value at the initial time
+};
+
+// One contribution to the kinetic energy, kept apart so that the mass-matrix
+// structure (constant part plus low-rank updates) can be read off it.
+struct KineticTerm {
+  GiNaC::ex value;
+  SourcePlace where;
+};
+
+struct Model {
+  std::string name;    // C identifier, from the file name
+  std::string source;  // the model file as given
+  std::vector<Param> params;
+  std::vector<Coord> coords;
+  GiNaC::realsymbol t{"t"};
+  std::vector<KineticTerm> kinetic;
+  GiNaC::ex V = 0, D = 0;
+  std::vector<GiNaC::ex> Q;  // generalised forces, one per coordinate
+  std::vector<Output> outputs;
+  GiNaC::ex duration;        // default end time, a parameter expression
+  bool has_duration = false;
+
+  GiNaC::ex kinetic_energy() const {
+    GiNaC::ex T = 0;
+    for (const auto &k : kinetic) T += k.value;
+    return T;
+  }
+};
+
+// Substitution that puts the parameter defaults in.
+GiNaC::exmap default_values(const Model &m);
+
+}  // namespace ttb

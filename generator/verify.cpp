@@ -1,0 +1,300 @@
+#include "verify.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+
+#include "errors.h"
+#include "functions.h"
+#include "../runtime/ttb_model.h"
+
+namespace ttb {
+using namespace GiNaC;
+
+void compile_shared(const std::string &c_file, const std::string &so_file,
+                    const std::string &include_dir) {
+  const char *cc = std::getenv("CC");
+  std::string dir = c_file.substr(0, c_file.find_last_of('/') + 1);
+  std::string cmd = std::string(cc && *cc ? cc : "cc") + " -std=c99 -O2 -fPIC -shared -I'" +
+                    include_dir + "' -I'" + (dir.empty() ? "." : dir) + "' -o '" + so_file +
+                    "' '" + c_file + "' -lm 2>&1";
+  FILE *pipe = popen(cmd.c_str(), "r");
+  if (!pipe) throw Error("cannot run the C compiler: " + cmd);
+  std::string output;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  int status = pclose(pipe);
+  if (status != 0) throw Error("the C compiler failed on " + c_file + ":\n" + output);
+}
+
+namespace {
+
+double value_of(const ex &e, const exmap &at) {
+  ex v = e.subs(at).evalf();
+  if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+    throw Error("internal: cannot evaluate " + to_text(e) + " numerically");
+  return ex_to<numeric>(v).to_double();
+}
+
+// Solves A y = b by Gaussian elimination with partial pivoting (n small).
+std::vector<double> dense_solve(std::vector<std::vector<double>> A, std::vector<double> b) {
+  size_t n = b.size();
+  for (size_t c = 0; c < n; ++c) {
+    size_t piv = c;
+    for (size_t r = c + 1; r < n; ++r)
+      if (std::fabs(A[r][c]) > std::fabs(A[piv][c])) piv = r;
+    std::swap(A[c], A[piv]);
+    std::swap(b[c], b[piv]);
+    if (A[c][c] == 0) throw Error("the mass matrix is singular at a verification point");
+    for (size_t r = c + 1; r < n; ++r) {
+      double f = A[r][c] / A[c][c];
+      for (size_t k = c; k < n; ++k) A[r][k] -= f * A[c][k];
+      b[r] -= f * b[c];
+    }
+  }
+  std::vector<double> y(n);
+  for (size_t i = n; i-- > 0;) {
+    double s = b[i];
+    for (size_t k = i + 1; k < n; ++k) s -= A[i][k] * y[k];
+    y[i] = s / A[i][i];
+  }
+  return y;
+}
+
+class Checker {
+ public:
+  Checker(const Model &m, const Equations &eq, const ttb_model *d)
+      : m_(m), eq_(eq), d_(d), nq_(d->nq), nx_(d->nx), p_(d->param_defaults, d->param_defaults + d->np),
+        w_(std::max(1, d->nwork)) {}
+
+  std::string run(int points);
+
+ private:
+  void precompute();
+  std::vector<double> rhs(double t, const std::vector<double> &x) const;
+  std::vector<double> rhs_p(double t, const std::vector<double> &x, const std::vector<double> &p) const;
+  void check_close(const std::string &what, const std::vector<double> &got,
+                   const std::vector<double> &want, double rtol, const std::string &where) const;
+  void check_point(double t, const std::vector<double> &x);
+  void check_jacobian(const std::string &what, const ttb_sparsity *sp, const std::vector<double> &vals,
+                      const std::vector<std::vector<double>> &fd, const std::string &where) const;
+  std::string state_name(int i) const {
+    return i < nq_ ? d_->coord_names[i] : std::string("d/dt ") + d_->coord_names[i - nq_];
+  }
+
+  const Model &m_;
+  const Equations &eq_;
+  const ttb_model *d_;
+  int nq_, nx_;
+  std::vector<double> p_, w_;
+};
+
+void Checker::precompute() {
+  int s = d_->precompute(p_.data(), w_.data());
+  if (s > 0) {
+    const Coord &c = m_.coords[s - 1];
+    std::string negative;
+    for (const Param &p : m_.params)
+      if (p.value < 0) negative += " " + p.name + " = " + std::to_string(p.value) + " (" + p.where + ")";
+    throw Error(c.where + ": the mass matrix is not positive definite at coordinate '" + c.name +
+                "' with the default parameters" +
+                (negative.empty() ? ": it has no mass or inertia of its own"
+                                  : "; negative defaults:" + negative));
+  }
+  if (s < 0) throw Error("precompute failed with status " + std::to_string(s));
+}
+
+std::vector<double> Checker::rhs(double t, const std::vector<double> &x) const {
+  std::vector<double> xd(nx_);
+  int s = d_->rhs(t, x.data(), p_.data(), w_.data(), xd.data());
+  if (s > 0)
+    throw Error(m_.coords[s - 1].where + ": the mass matrix is not positive definite at coordinate '" +
+                m_.coords[s - 1].name + "' (t = " + std::to_string(t) + ")");
+  return xd;
+}
+
+std::vector<double> Checker::rhs_p(double t, const std::vector<double> &x,
+                                   const std::vector<double> &p) const {
+  std::vector<double> w(w_.size()), xd(nx_);
+  if (d_->precompute(p.data(), w.data()) || d_->rhs(t, x.data(), p.data(), w.data(), xd.data()))
+    throw Error("a parameter step of the finite-difference check failed");
+  return xd;
+}
+
+void Checker::check_close(const std::string &what, const std::vector<double> &got,
+                          const std::vector<double> &want, double rtol, const std::string &where) const {
+  double scale = 0;
+  for (double v : want) scale = std::max(scale, std::fabs(v));
+  for (size_t i = 0; i < got.size(); ++i) {
+    double err = std::fabs(got[i] - want[i]);
+    if (!(err <= rtol * (std::fabs(want[i]) + 1e-6 * scale) + 1e-300)) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "verification failed: " << what << "[" << i << "] " << where << ": emitted " << got[i]
+        << ", reference " << want[i];
+      throw Error(s.str());
+    }
+  }
+}
+
+// Entry (i, j) of the CSC values against fd[i][j]; zeros outside the pattern.
+void Checker::check_jacobian(const std::string &what, const ttb_sparsity *sp,
+                             const std::vector<double> &vals,
+                             const std::vector<std::vector<double>> &fd, const std::string &where) const {
+  size_t nrow = fd.size(), ncol = fd.empty() ? 0 : fd[0].size();
+  std::vector<std::vector<double>> J(nrow, std::vector<double>(ncol, 0.0));
+  std::vector<std::vector<bool>> in(nrow, std::vector<bool>(ncol, false));
+  for (size_t j = 0; j < ncol; ++j)
+    for (int k = sp->colind[j]; k < sp->colind[j + 1]; ++k) {
+      J[sp->row[k]][j] = vals[k];
+      in[sp->row[k]][j] = true;
+    }
+  for (size_t i = 0; i < nrow; ++i) {
+    double rowmax = 0;
+    for (size_t j = 0; j < ncol; ++j) rowmax = std::max({rowmax, std::fabs(fd[i][j]), std::fabs(J[i][j])});
+    for (size_t j = 0; j < ncol; ++j) {
+      double err = std::fabs(J[i][j] - fd[i][j]);
+      if (err <= 1e-5 * std::fabs(fd[i][j]) + 1e-7 * rowmax) continue;
+      std::ostringstream s;
+      s.precision(10);
+      s << "verification failed: " << what << " (" << i << ", " << j << ")"
+        << (in[i][j] ? "" : ", outside the sparsity pattern,") << " " << where << ": emitted "
+        << J[i][j] << ", finite differences " << fd[i][j];
+      throw Error(s.str());
+    }
+  }
+}
+
+void Checker::check_point(double t, const std::vector<double> &x) {
+  std::ostringstream where_s;
+  where_s.precision(6);
+  where_s << "at t = " << t;
+  std::string where = where_s.str();
+  exmap at;
+  for (size_t i = 0; i < m_.params.size(); ++i) at[m_.params[i].sym] = numeric(p_[i]);
+  at[m_.t] = numeric(t);
+  for (int i = 0; i < nq_; ++i) {
+    at[m_.coords[i].q] = numeric(x[i]);
+    at[m_.coords[i].qd] = numeric(x[nq_ + i]);
+  }
+  // rhs against a dense solve of GiNaC's M and f
+  std::vector<std::vector<double>> M(nq_, std::vector<double>(nq_));
+  std::vector<double> f(nq_);
+  for (int i = 0; i < nq_; ++i) {
+    f[i] = value_of(eq_.f[i], at);
+    for (int j = 0; j < nq_; ++j) M[i][j] = eq_.M[i][j].is_zero() ? 0.0 : value_of(eq_.M[i][j], at);
+  }
+  std::vector<double> qdd = dense_solve(M, f), xd = rhs(t, x);
+  std::vector<double> want(x.begin() + nq_, x.end());
+  want.insert(want.end(), qdd.begin(), qdd.end());
+  check_close("rhs", xd, want, 1e-9, where);
+
+  // outputs
+  for (int i = 0; i < nq_; ++i) at[m_.coords[i].qdd] = numeric(qdd[i]);
+  std::vector<double> y(std::max(1, d_->ny)), y_ref;
+  d_->outputs(t, x.data(), xd.data(), p_.data(), w_.data(), y.data());
+  for (const Output &o : m_.outputs) y_ref.push_back(value_of(o.value, at));
+  y.resize(d_->ny);
+  check_close("outputs", y, y_ref, 1e-9, where);
+
+  // jac_x against central differences of rhs
+  std::vector<double> jac(d_->jac_x_sparsity->colind[nx_]);
+  d_->jac_x(t, x.data(), p_.data(), w_.data(), nullptr, jac.data());
+  std::vector<std::vector<double>> fd(nx_, std::vector<double>(nx_));
+  for (int j = 0; j < nx_; ++j) {
+    std::vector<double> xp = x, xm = x;
+    double h = 6e-6 * std::max(1.0, std::fabs(x[j]));
+    xp[j] += h;
+    xm[j] -= h;
+    std::vector<double> a = rhs(t, xp), b = rhs(t, xm);
+    for (int i = 0; i < nx_; ++i) fd[i][j] = (a[i] - b[i]) / (2 * h);
+  }
+  check_jacobian("jac_x", d_->jac_x_sparsity, jac, fd, where);
+
+  // jac_p against central differences over the fitted parameters
+  if (d_->nfit > 0) {
+    std::vector<double> jp(nx_ * d_->nfit);
+    d_->jac_p(t, x.data(), p_.data(), w_.data(), jp.data());
+    for (int c = 0; c < d_->nfit; ++c) {
+      int k = d_->fit_params[c];
+      std::vector<double> pp = p_, pm = p_;
+      double h = 6e-6 * std::max(1e-3, std::fabs(p_[k]));
+      pp[k] += h;
+      pm[k] -= h;
+      std::vector<double> a = rhs_p(t, x, pp), b = rhs_p(t, x, pm);
+      for (int i = 0; i < nx_; ++i) {
+        double want_i = (a[i] - b[i]) / (2 * h), got = jp[i + c * nx_];
+        double scale = std::fabs(want_i) + std::fabs(got);
+        if (std::fabs(got - want_i) > 1e-5 * scale + 1e-9 * (std::fabs(xd[i]) + 1e-30) / std::max(1e-3, std::fabs(p_[k])))
+          throw Error("verification failed: jac_p (" + std::to_string(i) + ", " + d_->param_names[k] +
+                      ") " + where + ": emitted " + std::to_string(got) + ", finite differences " +
+                      std::to_string(want_i));
+      }
+    }
+  }
+
+  // static residual and its Jacobian
+  std::vector<double> q(x.begin(), x.begin() + nq_), g(nq_), K(d_->stiff_sparsity->colind[nq_] + 1);
+  d_->static_residual(t, q.data(), p_.data(), w_.data(), g.data(), K.data());
+  std::vector<double> g_ref;
+  for (int i = 0; i < nq_; ++i) g_ref.push_back(value_of(eq_.g[i], at));
+  check_close("static_residual", g, g_ref, 1e-9, where);
+  std::vector<std::vector<double>> fdK(nq_, std::vector<double>(nq_));
+  for (int j = 0; j < nq_; ++j) {
+    std::vector<double> qp = q, qm = q, gp(nq_), gm(nq_);
+    double h = 6e-6 * std::max(1.0, std::fabs(q[j]));
+    qp[j] += h;
+    qm[j] -= h;
+    d_->static_residual(t, qp.data(), p_.data(), w_.data(), gp.data(), nullptr);
+    d_->static_residual(t, qm.data(), p_.data(), w_.data(), gm.data(), nullptr);
+    for (int i = 0; i < nq_; ++i) fdK[i][j] = (gp[i] - gm[i]) / (2 * h);
+  }
+  check_jacobian("stiffness", d_->stiff_sparsity, K, fdK, where);
+}
+
+std::string Checker::run(int points) {
+  precompute();
+  double t_end = 1;
+  if (d_->duration) {
+    d_->duration(p_.data(), &t_end);
+    if (!(t_end > 0)) throw Error(m_.source + ": the duration is not positive at the defaults");
+  }
+  std::mt19937_64 rng(20231208);
+  std::uniform_real_distribution<double> u(-1, 1), ut(0.05, 0.95);
+  for (int k = 0; k < points; ++k) {
+    std::vector<double> x(nx_);
+    for (double &v : x) v = 0.05 * u(rng);
+    check_point(ut(rng) * t_end, x);
+  }
+  return "verified rhs, outputs and static residual against GiNaC, jac_x" +
+         std::string(d_->nfit ? ", jac_p" : "") + " and stiffness against finite differences at " +
+         std::to_string(points) + " random points";
+}
+
+}  // namespace
+
+std::string verify_model(const Model &m, const Equations &eq, const VerifyOptions &opt) {
+  compile_shared(opt.c_file, opt.so_file, opt.include_dir);
+  void *handle = dlopen(opt.so_file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw Error(std::string("cannot load the compiled model: ") + dlerror());
+  std::string symbol = m.name + "_model";
+  auto *d = static_cast<const ttb_model *>(dlsym(handle, symbol.c_str()));
+  if (!d) {
+    dlclose(handle);
+    throw Error("the compiled model has no symbol " + symbol);
+  }
+  try {
+    std::string report = Checker(m, eq, d).run(opt.points);
+    dlclose(handle);
+    return report;
+  } catch (...) {
+    dlclose(handle);
+    throw;
+  }
+}
+
+}  // namespace ttb
