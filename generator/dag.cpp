@@ -84,6 +84,8 @@ int Dag::from(const ex &e) {
     id = from_power(e.op(0), e.op(1));
   } else if (is_ex_the_function(e, span)) {
     id = make(Op::Span, {from(e.op(0)), from(e.op(1)), from(e.op(2))});
+  } else if (int m = multiple_angle(e); m >= 0) {
+    id = m;
   } else if (is_a<function>(e)) {
     std::string name = ex_to<function>(e).get_name();
     static const char *const known[] = {"sin", "cos", "tan", "exp", "log",
@@ -163,6 +165,32 @@ int Dag::from_mul(const ex &e) {
     acc = d.empty() ? top : make(Op::Div, {top, d.size() == 1 ? d[0] : make(Op::Mul, d)});
   }
   return negative ? make(Op::Neg, {acc}) : acc;
+}
+
+// sin(n theta), cos(n theta) for an integer n >= 2 from sin theta and cos theta:
+//   s_k = 2 cos(theta) s_(k-1) - s_(k-2),  c_k = 2 cos(theta) c_(k-1) - c_(k-2),
+// so the n modes of a beam at a moving point cost two calls, not 2n.
+// Returns -1 when e is not of that form.
+int Dag::multiple_angle(const ex &e) {
+  if (!is_ex_the_function(e, sin) && !is_ex_the_function(e, cos)) return -1;
+  const ex &arg = e.op(0);
+  if (!is_a<mul>(arg)) return -1;
+  const ex &coeff = arg.op(arg.nops() - 1);
+  if (!is_a<numeric>(coeff) || !ex_to<numeric>(coeff).is_integer()) return -1;
+  long n = ex_to<numeric>(coeff).to_long();
+  if (std::labs(n) < 2 || std::labs(n) > 64) return -1;
+  bool is_sin = is_ex_the_function(e, sin);
+  ex theta = arg / coeff;
+  int s1 = make(Op::Call, {from(theta)}, "sin"), c1 = make(Op::Call, {from(theta)}, "cos");
+  int two_c = make(Op::Mul, {constant(2), c1});
+  int prev = is_sin ? constant(0) : constant(1), cur = is_sin ? s1 : c1;
+  for (long k = 2; k <= std::labs(n); ++k) {
+    int next = make(Op::Mul, {two_c, cur});
+    if (!is_zero(prev)) next = make(Op::Add, {next, make(Op::Neg, {prev})});
+    prev = cur;
+    cur = next;
+  }
+  return (n < 0 && is_sin) ? make(Op::Neg, {cur}) : cur;
 }
 
 int Dag::integer_power(int base, long n) {

@@ -7,7 +7,8 @@
 // level (parameter factors first, then time, then state), so that parameter-
 // only parts become nodes of their own, hoisted into the per-parameter-set
 // precompute, and time-only parts (mode shapes at moving points) are computed
-// once per call. Integer powers become products by repeated squaring.
+// once per call. Integer powers become products by repeated squaring, and
+// sin/cos of integer multiples of one angle come from a recurrence.
 #pragma once
 #include <ginac/ginac.h>
 
@@ -58,6 +59,7 @@ class Dag {
   int from_mul(const GiNaC::ex &e);
   int from_power(const GiNaC::ex &base, const GiNaC::ex &exponent);
   int integer_power(int base, long n);
+  int multiple_angle(const GiNaC::ex &e);
   int group_by_level(Op op, const std::vector<int> &items);
 
   using Key = std::tuple<int, std::vector<int>, double, int, std::string>;
