@@ -9,3 +9,12 @@ target_link_libraries(ttbgen PRIVATE ttbgen_core)
 target_compile_definitions(ttbgen PRIVATE
   TTB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
   TTB_RUNTIME_DIR="${CMAKE_SOURCE_DIR}/runtime")
+
+# cmake --build build --target regenerate: re-emit generated/ from models/.
+set(regenerate_commands)
+foreach(name IN LISTS TTB_SHIPPED_MODELS)
+  list(APPEND regenerate_commands COMMAND ttbgen ${CMAKE_SOURCE_DIR}/models/${name}.lua
+       --out ${CMAKE_SOURCE_DIR}/generated)
+endforeach()
+add_custom_target(regenerate ${regenerate_commands}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DEPENDS ttbgen VERBATIM)

@@ -1,6 +1,7 @@
 #include "dag.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "errors.h"
 #include "functions.h"
@@ -37,8 +38,25 @@ Level leaf_level(Op op) {
 
 void Dag::bind(const ex &symbol, Op op, int index) { symbols_[symbol] = {op, index}; }
 
+static unsigned long long mix(unsigned long long h, unsigned long long v) {
+  for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xff)) * 1099511628211ULL;
+  return h;
+}
+
 int Dag::intern(Node n) {
-  for (int a : n.args) n.level = std::max(n.level, nodes_[a].level);
+  if (n.op == Op::Add || n.op == Op::Mul)
+    std::sort(n.args.begin(), n.args.end(),
+              [&](int a, int b) { return nodes_[a].shape < nodes_[b].shape; });
+  unsigned long long h = mix(1469598103934665603ULL, (unsigned long long)n.op);
+  unsigned long long bits;
+  std::memcpy(&bits, &n.value, sizeof bits);
+  h = mix(mix(h, bits), (unsigned long long)n.index);
+  for (char c : n.fn) h = mix(h, (unsigned char)c);
+  for (int a : n.args) {
+    n.level = std::max(n.level, nodes_[a].level);
+    h = mix(h, nodes_[a].shape);
+  }
+  n.shape = h;
   Key key{int(n.op), n.args, n.value, n.index, n.fn};
   auto it = interned_.find(key);
   if (it != interned_.end()) return it->second;
@@ -58,7 +76,59 @@ int Dag::leaf(Op op, int index, double value, Level level) {
 
 int Dag::constant(double v) { return leaf(Op::Const, 0, v == 0 ? 0.0 : v, Level::Constant); }
 
+// Signs are pulled out of products, quotients and odd functions, and a sum
+// is written with its first term (in shape order) positive, so that a + b
+// and -a - b are one node up to a Neg, whichever form GiNaC chose.
 int Dag::make(Op op, std::vector<int> args, const std::string &fn) {
+  auto negated = [&](int id, int &inner) {
+    if (nodes_[id].op == Op::Neg) {
+      inner = nodes_[id].args[0];
+      return true;
+    }
+    if (nodes_[id].op == Op::Const && nodes_[id].value < 0) {
+      inner = constant(-nodes_[id].value);
+      return true;
+    }
+    inner = id;
+    return false;
+  };
+  bool negative = false;
+  int inner;
+  switch (op) {
+    case Op::Neg:
+      if (negated(args[0], inner)) return inner;
+      break;
+    case Op::Mul:
+    case Op::Div:
+      for (int &a : args) {
+        negative ^= negated(a, inner);
+        a = inner;
+      }
+      break;
+    case Op::Add: {
+      std::vector<int> bare(args.size());
+      std::vector<bool> neg(args.size());
+      for (size_t i = 0; i < args.size(); ++i) neg[i] = negated(args[i], bare[i]);
+      size_t first = 0;
+      for (size_t i = 1; i < args.size(); ++i)
+        if (nodes_[bare[i]].shape < nodes_[bare[first]].shape) first = i;
+      if (neg[first]) {
+        negative = true;
+        for (size_t i = 0; i < args.size(); ++i) args[i] = neg[i] ? bare[i] : make(Op::Neg, {bare[i]});
+      }
+      break;
+    }
+    case Op::Call:
+      if (negated(args[0], inner)) {
+        args[0] = inner;
+        negative = fn == "sin" || fn == "tan" || fn == "sinh" || fn == "atan";
+        if (!negative && fn != "cos" && fn != "cosh" && fn != "fabs") args[0] = make(Op::Neg, {inner});
+      }
+      break;
+    default:
+      break;
+  }
+  if (negative) return make(Op::Neg, {make(op, args, fn)});
   Node n;
   n.op = op;
   n.args = std::move(args);
@@ -102,6 +172,10 @@ int Dag::from(const ex &e) {
   return id;
 }
 
+void Dag::sort_by_shape(std::vector<int> &ids) const {
+  std::sort(ids.begin(), ids.end(), [&](int a, int b) { return nodes_[a].shape < nodes_[b].shape; });
+}
+
 // Items of one sum or product, nested so that each level's items form a node:
 // op(op(op(constants and parameters), time items), state items).
 int Dag::group_by_level(Op op, const std::vector<int> &items) {
@@ -120,7 +194,7 @@ int Dag::group_by_level(Op op, const std::vector<int> &items) {
 }
 
 int Dag::from_add(const ex &e) {
-  std::vector<int> terms;
+  std::vector<int> terms;  // group_by_level keeps their order: sort by shape
   double sum = 0;
   for (size_t i = 0; i < e.nops(); ++i) {
     int t = from(e.op(i));
@@ -128,6 +202,7 @@ int Dag::from_add(const ex &e) {
     else terms.push_back(t);
   }
   if (sum != 0) terms.push_back(constant(sum));
+  sort_by_shape(terms);
   return terms.size() == 1 ? terms[0] : group_by_level(Op::Add, terms);
 }
 
@@ -152,6 +227,8 @@ int Dag::from_mul(const ex &e) {
     coeff = -coeff;
   }
   if (coeff != 1) num.insert(num.begin(), constant(coeff));
+  sort_by_shape(num);
+  sort_by_shape(den);
   int acc = -1;
   for (Level lv : {Level::Param, Level::Time, Level::State}) {
     std::vector<int> n, d;

@@ -39,6 +39,10 @@ struct Node {
   int index = 0;
   std::string fn;
   Level level = Level::Constant;
+  // A hash of the node's structure, not of its id or of GiNaC's term order
+  // (which follows memory addresses): sums and products sort their terms by
+  // it, so the emitted code is the same, byte for byte, at every run.
+  unsigned long long shape = 0;
 };
 
 class Dag {
@@ -61,6 +65,7 @@ class Dag {
   int integer_power(int base, long n);
   int multiple_angle(const GiNaC::ex &e);
   int group_by_level(Op op, const std::vector<int> &items);
+  void sort_by_shape(std::vector<int> &ids) const;
 
   using Key = std::tuple<int, std::vector<int>, double, int, std::string>;
   std::vector<Node> nodes_;

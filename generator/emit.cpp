@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 #include "cwriter.h"
@@ -313,7 +314,8 @@ std::string Emitter::fn_rhs() {
   std::string body_ = w.body();
   record("rhs", w);
   return "int " + name_ +
-         "_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {\n" +
+         "_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {\n"
+         "  (void)t; (void)x; (void)p; (void)w;\n" +
          body_ + "}\n\n";
 }
 
@@ -378,7 +380,8 @@ std::string Emitter::fn_jac_x() {
   record("jac_x", w);
   return "int " + name_ +
          "_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,\n"
-         "    double *jac) {\n" +
+         "    double *jac) {\n"
+         "  (void)t; (void)x; (void)p; (void)w;\n" +
          body_ + "}\n\n";
 }
 
@@ -404,7 +407,8 @@ std::string Emitter::fn_jac_p() {
   std::string body_ = w.body();
   record("jac_p", w);
   return "int " + name_ +
-         "_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {\n" +
+         "_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {\n"
+         "  (void)t; (void)x; (void)p; (void)w;\n" +
          body_ + "}\n\n";
 }
 
@@ -418,7 +422,8 @@ std::string Emitter::fn_outputs() {
   record("outputs", w);
   return "int " + name_ +
          "_outputs(double t, const double *x, const double *xdot, const double *p,\n"
-         "    const double *w, double *y) {\n" +
+         "    const double *w, double *y) {\n"
+         "  (void)t; (void)x; (void)p; (void)w;\n" +
          body_ + "}\n\n";
 }
 
@@ -443,7 +448,7 @@ std::string Emitter::fn_static() {
   record("static_residual", w);
   return "int " + name_ +
          "_static_residual(double t, const double *q, const double *p, const double *w,\n"
-         "    double *g, double *K) {\n  (void)t;\n" +
+         "    double *g, double *K) {\n  (void)t; (void)q; (void)p; (void)w;\n" +
          body_ + "}\n\n";
 }
 
@@ -453,7 +458,7 @@ std::string Emitter::fn_duration() {
   w.text("  return 0;\n");
   std::string body_ = w.body();
   record("duration", w);
-  return "int " + name_ + "_duration(const double *p, double *t_end) {\n" + body_ + "}\n\n";
+  return "int " + name_ + "_duration(const double *p, double *t_end) {\n  (void)p;\n" + body_ + "}\n\n";
 }
 
 // Runs last: every other function has named the parameter-level nodes it reads.
@@ -462,8 +467,14 @@ std::string Emitter::fn_precompute() {
       dag_, *work_,
       [](const Node &n) { return n.op == Op::Param ? "p[" + str(n.index) + "]" : std::string("?"); },
       false);
-  std::vector<int> slots = work_->nodes();
-  std::sort(slots.begin(), slots.end());  // children before parents
+  std::vector<int> slots;  // children before parents
+  std::set<int> seen;
+  std::function<void(int)> visit = [&](int node) {
+    if (!seen.insert(node).second) return;
+    for (int a : dag_[node].args) visit(a);
+    if (work_->has(node)) slots.push_back(node);
+  };
+  for (int node : work_->nodes()) visit(node);
   for (int node : slots) w.assign_named("w[" + str(work_->at(node)) + "]", node);
   if (m0_) {
     const ExMatrix &M0 = eq_.low_rank ? eq_.M0 : eq_.M;

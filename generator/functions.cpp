@@ -1,6 +1,8 @@
 #include "functions.h"
 
+#include <algorithm>
 #include <sstream>
+#include <vector>
 
 namespace ttb {
 using namespace GiNaC;
@@ -27,5 +29,30 @@ std::string to_text(const GiNaC::ex &e) {
   std::ostringstream s;
   s << e;
   return s.str();
+}
+}  // namespace ttb
+
+namespace ttb {
+unsigned long long stable_hash(const GiNaC::ex &e) {
+  using namespace GiNaC;
+  auto mix = [](unsigned long long h, unsigned long long v) {
+    for (int i = 0; i < 8; ++i, v >>= 8) h = (h ^ (v & 0xff)) * 1099511628211ULL;
+    return h;
+  };
+  unsigned long long h = 1469598103934665603ULL;
+  auto text = [&](const std::string &s) {
+    for (char ch : s) h = mix(h, (unsigned char)ch);
+  };
+  if (is_a<symbol>(e) || is_a<numeric>(e) || is_a<constant>(e)) {
+    text(to_text(e));
+    return h;
+  }
+  std::vector<unsigned long long> parts;
+  for (size_t i = 0; i < e.nops(); ++i) parts.push_back(stable_hash(e.op(i)));
+  if (is_a<add>(e) || is_a<mul>(e)) std::sort(parts.begin(), parts.end());
+  text(is_a<add>(e) ? "+" : is_a<mul>(e) ? "*" : is_a<power>(e) ? "^"
+       : is_a<function>(e) ? ex_to<function>(e).get_name() : "?");
+  for (unsigned long long p : parts) h = mix(h, p);
+  return h;
 }
 }  // namespace ttb

@@ -17,4 +17,7 @@ DECLARE_FUNCTION_3P(span)
 namespace ttb {
 // An expression as GiNaC prints it, for messages.
 std::string to_text(const GiNaC::ex &e);
+// A hash of an expression's structure that is the same at every run (GiNaC's
+// own hashes and term order follow memory addresses), for stable ordering.
+unsigned long long stable_hash(const GiNaC::ex &e);
 }

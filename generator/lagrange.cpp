@@ -1,6 +1,9 @@
 #include "lagrange.h"
 
+#include <algorithm>
+
 #include "errors.h"
+#include "functions.h"
 
 namespace ttb {
 using namespace GiNaC;
@@ -179,6 +182,10 @@ Equations derive(const Model &m) {
   }
   KineticSplit split;
   for (const KineticTerm &k : m.kinetic) split_kinetic(m, k.value, 1, split);
+  std::sort(split.squares.begin(), split.squares.end(), [](const auto &a, const auto &b) {
+    return std::make_pair(stable_hash(a.second), stable_hash(a.first)) <
+           std::make_pair(stable_hash(b.second), stable_hash(b.first));
+  });
   for (const auto &[c, e] : split.squares) add_square_forces(m, c, e, eq.f);
   ex general = 0;
   for (const ex &g : split.general) general += g;

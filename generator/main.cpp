@@ -3,6 +3,7 @@
 //   optimise and emit (C source and header)  ->  verify (compile, check).
 // Usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]
 #include <dirent.h>
+#include <sys/personality.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -92,7 +93,17 @@ int usage() {
 
 }  // namespace
 
+// GiNaC orders terms by hashes that follow memory addresses; without address
+// randomisation they, and so the emitted code, are the same at every run.
+static void reexec_without_aslr(char **argv) {
+  int persona = personality(0xffffffff);
+  if (persona == -1 || (persona & ADDR_NO_RANDOMIZE)) return;
+  if (personality(persona | ADDR_NO_RANDOMIZE) == -1) return;
+  execv("/proc/self/exe", argv);  // returns only on failure: carry on as we are
+}
+
 int main(int argc, char **argv) {
+  reexec_without_aslr(argv);
   std::string model_path, out_dir, libdir = TTB_MODELS_DIR, include_dir = TTB_RUNTIME_DIR;
   bool keep_so = false;
   for (int i = 1; i < argc; ++i) {

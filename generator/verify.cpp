@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "errors.h"
+#include "cwriter.h"
 #include "functions.h"
 #include "../runtime/ttb_model.h"
 
@@ -99,7 +100,7 @@ void Checker::precompute() {
     const Coord &c = m_.coords[s - 1];
     std::string negative;
     for (const Param &p : m_.params)
-      if (p.value < 0) negative += " " + p.name + " = " + std::to_string(p.value) + " (" + p.where + ")";
+      if (p.value < 0) negative += " " + p.name + " = " + c_number(p.value) + " (" + p.where + ")";
     throw Error(c.where + ": the mass matrix is not positive definite at coordinate '" + c.name +
                 "' with the default parameters" +
                 (negative.empty() ? ": it has no mass or inertia of its own"

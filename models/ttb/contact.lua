@@ -1,0 +1,112 @@
+-- Wheel-rail contact of a wheelset (spec "Wheel-rail contact").
+--
+-- Wheelset k at x_k(t), wheels at lateral offsets s b (s = +1 right, -1 left),
+-- rail s with deflection w_r,s(x, t) (zero off the span, ttb.beam) and
+-- vertical irregularity zeta_s(x), so the rail top under wheel s is at
+--   u_s = w_r,s(x_k, t) + zeta_s(x_k).
+-- zeta_s is a Lua function of the position returning an expression; it
+-- defaults to zero (the hook for measured or generated profiles).
+-- Both variants ground the lateral motion with a spring k_Hz per wheelset,
+-- e = r_wkz (the paper has no lateral wheel-rail force).
+--
+-- hertz: the wheelset keeps r_wky and theta_wkx; a linearised Hertz spring
+--   k_H per wheel on e_s = (r_wky - s b theta_wkx) - u_s, no damping, no loss
+--   of contact (bilateral). Contact force (compression positive) P_s = -k_H e_s.
+-- rigid: the wheels follow the rails, r_wky - s b theta_wkx = u_s, i.e.
+--   r_wky = (u_R + u_L) / 2,   theta_wkx = (u_L - u_R) / (2 b),
+--   substituted into the wheelset's energies (its T brings the moving-mass
+--   terms, its weight a moving load); the wheelset keeps r_wkz only. The
+--   contact forces follow from the wheelset's own equations, with F_i the
+--   vertical forces of the other elements on it at lateral offsets z_i:
+--     P_R + P_L = m_w (r_wky'' + g) - sum F_i
+--     P_L - P_R = (I_wx theta_wkx'' + sum z_i F_i) / b
+--
+-- A contact object has three methods, used by ttb.vehicle for each wheelset:
+--   c:wheelset(spec, x)      the rigid_body.new spec, with the constrained motions
+--   c:attach(ws, x)          adds the contact's energies for the body ws
+--   c:force(ws, x, s, loads) P_s, loads = the elements { force, z } on ws
+local contact = {}
+
+local Base = {}
+Base.__index = Base
+
+local function zero() return 0 end
+
+local function new(opts, methods)
+  local c = setmetatable({}, methods)
+  c.rails, c.b, c.k_Hz = opts.rails, opts.b, opts.k_Hz
+  assert(c.rails and c.rails[1] and c.rails[-1], "contact: rails = { [1] = right, [-1] = left }")
+  require_nonnegative(c.b, "half contact distance b")
+  local zeta = opts.zeta or {}
+  c.zeta = { [1] = zeta[1] or zero, [-1] = zeta[-1] or zero }
+  return c
+end
+
+-- Rail top under wheel s of a wheelset at x.
+function Base:rail_top(x, s)
+  return self.rails[s]:w(x) + self.zeta[s](x)
+end
+
+function Base:lateral(ws)
+  spring(self.k_Hz, 0, ws:lateral_at(0))
+end
+
+local Hertz = setmetatable({}, Base)
+Hertz.__index = Hertz
+
+-- opts: rails = { [1] = beam, [-1] = beam }, k_H, k_Hz, b, zeta (optional).
+function contact.hertz(opts)
+  local c = new(opts, Hertz)
+  c.k_H = opts.k_H
+  require_nonnegative(c.k_H, "Hertz contact stiffness k_H")
+  return c
+end
+
+function Hertz:wheelset(spec) return spec end
+
+function Hertz:elongation(ws, x, s)
+  return ws:vertical_at(0, s * self.b) - self:rail_top(x, s)
+end
+
+function Hertz:attach(ws, x)
+  for _, s in ipairs { 1, -1 } do spring(self.k_H, 0, self:elongation(ws, x, s)) end
+  self:lateral(ws)
+end
+
+function Hertz:force(ws, x, s)
+  return -self.k_H * self:elongation(ws, x, s)
+end
+
+local Rigid = setmetatable({}, Base)
+Rigid.__index = Rigid
+
+-- opts: rails, k_Hz, b, g (for the contact forces), zeta (optional).
+function contact.rigid(opts)
+  local c = new(opts, Rigid)
+  c.g = opts.g
+  return c
+end
+
+function Rigid:wheelset(spec, x)
+  local uR, uL = self:rail_top(x, 1), self:rail_top(x, -1)
+  local constrained = {}
+  for key, value in pairs(spec) do constrained[key] = value end
+  constrained.y = (uR + uL) / 2
+  constrained.roll = (uL - uR) / (2 * self.b)
+  return constrained
+end
+
+function Rigid:attach(ws) self:lateral(ws) end
+
+function Rigid:force(ws, _, s, loads)
+  local F, zF = 0, 0
+  for _, l in ipairs(loads) do
+    F = F + l.force
+    zF = zF + l.z * l.force
+  end
+  local sum = ws.m * (ddot(ws.y) + self.g) - F
+  local diff = (ws.I_x * ddot(ws.roll) + zF) / self.b
+  return (sum - s * diff) / 2
+end
+
+return contact

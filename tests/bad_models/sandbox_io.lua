@@ -1,0 +1,2 @@
+-- Model files cannot open files.
+local f = io.open("/etc/passwd")
