@@ -1,0 +1,22 @@
+/*
+ * ttb_params.h: a model's parameter vector from its defaults and
+ * `name=value` overrides.
+ */
+#ifndef TTB_PARAMS_H
+#define TTB_PARAMS_H
+
+#include "ttb_model.h"
+#include "ttb_status.h"
+
+/* p[0..np) = the model's defaults. */
+void ttb_params_defaults(const ttb_model *m, double *p);
+
+/* Index of parameter `name`, or -1. */
+int ttb_param_index(const ttb_model *m, const char *name);
+
+/* Applies one override "name=value" to p. TTB_EPARAM for an unknown name (the
+   message suggests the closest known one), a value that is not a finite number,
+   or a missing '='. */
+int ttb_params_set(const ttb_model *m, double *p, const char *assignment, ttb_error *err);
+
+#endif

@@ -1,0 +1,36 @@
+/*
+ * ttb_run.h: the "run" job: parameters, precompute, initial state,
+ * integration, and the CSV, summary and plot of the outputs.
+ */
+#ifndef TTB_RUN_H
+#define TTB_RUN_H
+
+#include <stdio.h>
+
+#include "ttb_integrate.h"
+#include "ttb_model.h"
+#include "ttb_status.h"
+
+typedef struct ttb_run_opts {
+  const char *const *sets;  /* nsets overrides "name=value" */
+  int nsets;
+  ttb_integrate_opts integ; /* method, steps, tolerances, output interval; with
+                               out_dt = out_every = 0 about 1000 output intervals */
+  double t_end;             /* 0: the model's duration(p) */
+  const char *out_dir;      /* created if missing */
+  int from_rest;            /* start from x = 0 instead of the static equilibrium */
+  const char *plot;         /* comma-separated outputs to plot; NULL: all */
+  FILE *log;                /* progress and the summary table; NULL: quiet */
+} ttb_run_opts;
+
+/* Defaults: ttb_integrate_defaults, out_dir "out", log stdout. */
+void ttb_run_defaults(ttb_run_opts *o);
+
+/*
+ * Runs m from t = 0 and writes <out_dir>/<name>.csv, <name>_summary.csv and
+ * <name>.png (a missing gnuplot is a warning on log, not a failure). Outputs
+ * flagged output_relative are recorded as the change from their value at t = 0.
+ */
+int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err);
+
+#endif

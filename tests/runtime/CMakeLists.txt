@@ -1,0 +1,27 @@
+# Runtime tests: one executable per area (ctest -R runtime).
+
+add_library(ttb_test_models STATIC test_models.c)
+set_target_properties(ttb_test_models PROPERTIES C_EXTENSIONS OFF)
+target_link_libraries(ttb_test_models PUBLIC libttb)
+
+get_filename_component(TTB_RUNTIME_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../runtime" ABSOLUTE)
+
+# Stands in for ttbgen in the registry and command-line tests.
+configure_file(fake_ttbgen.sh.in "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh" @ONLY)
+file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"
+  DESTINATION "${CMAKE_CURRENT_BINARY_DIR}"
+  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+  WORLD_READ WORLD_EXECUTE)
+set(FAKE_TTBGEN "${CMAKE_CURRENT_BINARY_DIR}/fake_ttbgen.sh")
+
+foreach(area integrate static params csv summary plot registry run)
+  add_executable(test_runtime_${area} test_${area}.c)
+  set_target_properties(test_runtime_${area} PROPERTIES C_EXTENSIONS OFF)
+  target_link_libraries(test_runtime_${area} PRIVATE ttb_test_models)
+  target_compile_definitions(test_runtime_${area} PRIVATE
+    "FAKE_TTBGEN=\"${FAKE_TTBGEN}\"" "TEST_TMP=\"${CMAKE_CURRENT_BINARY_DIR}/tmp_${area}\"")
+  add_test(NAME runtime_${area} COMMAND test_runtime_${area})
+endforeach()
+
+add_test(NAME runtime_cli COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh"
+  $<TARGET_FILE:ttb> "${FAKE_TTBGEN}" "${CMAKE_CURRENT_BINARY_DIR}/tmp_cli")

@@ -1,0 +1,40 @@
+/* test_params.c: parameter defaults, overrides and their errors. */
+#include "test_models.h"
+#include "test_util.h"
+#include "ttb_params.h"
+
+int main(void) {
+  const ttb_model *m = &test_chain_model;
+  double p[7];
+  ttb_error err;
+  int i;
+
+  ttb_params_defaults(m, p);
+  for (i = 0; i < 7; i++) CHECK(p[i] == m->param_defaults[i]);
+  CHECK_INT(ttb_param_index(m, "k2"), CHAIN_K2);
+  CHECK_INT(ttb_param_index(m, "k9"), -1);
+
+  CHECK_INT(ttb_params_set(m, p, "k2=1.5e3", &err), TTB_OK);
+  CHECK(p[CHAIN_K2] == 1500.0);
+  CHECK_INT(ttb_params_set(m, p, "g=-9.81", &err), TTB_OK);
+  CHECK(p[CHAIN_G] == -9.81);
+  CHECK(p[CHAIN_K1] == m->param_defaults[CHAIN_K1]);
+
+  CHECK_INT(ttb_params_set(m, p, "mm2=3", &err), TTB_EPARAM);
+  CHECK_CONTAINS(err.msg, "'mm2'");
+  CHECK_CONTAINS(err.msg, "did you mean 'm2'");
+  CHECK_INT(ttb_params_set(m, p, "gg=3", &err), TTB_EPARAM);
+  CHECK_CONTAINS(err.msg, "did you mean 'g'");
+  CHECK_INT(ttb_params_set(m, p, "k3=12abc", &err), TTB_EPARAM);
+  CHECK_CONTAINS(err.msg, "'12abc' is not a finite number");
+  CHECK_INT(ttb_params_set(m, p, "k3=", &err), TTB_EPARAM);
+  CHECK_INT(ttb_params_set(m, p, "k3=nan", &err), TTB_EPARAM);
+  CHECK_INT(ttb_params_set(m, p, "k3=1e999", &err), TTB_EPARAM);
+  CHECK_INT(ttb_params_set(m, p, "k3", &err), TTB_EPARAM);
+  CHECK_CONTAINS(err.msg, "name=value");
+  CHECK_INT(ttb_params_set(m, p, "=4", &err), TTB_EPARAM);
+  CHECK(p[CHAIN_K3] == m->param_defaults[CHAIN_K3]); /* failures leave p alone */
+  CHECK_INT(ttb_params_set(&test_tan_model, p, "a=1", &err), TTB_EPARAM);
+  CHECK_CONTAINS(err.msg, "no parameters");
+  return test_report("test_params");
+}

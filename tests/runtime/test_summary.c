@@ -1,0 +1,72 @@
+/*
+ * test_summary.c: extremes and RMS of known sampled signals: sin over one
+ * period (max 1 at 1/4, min -1 at 3/4, RMS 1/sqrt 2) and the ramp y = t (RMS
+ * 1/sqrt 3 up to the trapezoidal error h^2/6 ~ 2e-7), and the summary CSV.
+ */
+#include <stdlib.h>
+
+#include "test_models.h"
+#include "test_util.h"
+#include "ttb_fs.h"
+#include "ttb_summary.h"
+
+int main(void) {
+  static const char *const names[] = {"sin", "ramp", "const"};
+  static const char *const units[] = {"m", "s", "N"};
+  const int n = 1001; /* t = i / 1000 */
+  ttb_record r;
+  ttb_summary_stat s[3];
+  ttb_error err;
+  char line[512];
+  FILE *fp;
+  int i;
+
+  CHECK_INT(ttb_record_init(&r, 3, names, units, n, &err), TTB_OK);
+  for (i = 0; i < n; i++) {
+    double t = i / 1000.0, y[3];
+    y[0] = sin(2.0 * TEST_PI * t);
+    y[1] = t;
+    y[2] = -2.5;
+    ttb_record_append(&r, t, y, &err);
+  }
+  ttb_summary_compute(&r, s);
+  CHECK_NEAR(s[0].max, 1.0, 1e-15);
+  CHECK_NEAR(s[0].t_max, 0.25, 1e-15);
+  CHECK_NEAR(s[0].min, -1.0, 1e-15);
+  CHECK_NEAR(s[0].t_min, 0.75, 1e-15);
+  CHECK_NEAR(s[0].max_abs, 1.0, 1e-15);
+  CHECK_NEAR(s[0].t_max_abs, 0.25, 1e-15); /* the first of the two */
+  /* sums of 1000 terms: rounding up to ~1000 eps relative */
+  CHECK_NEAR(s[0].rms, 1.0 / sqrt(2.0), 1e-12);
+  CHECK_NEAR(s[1].rms, 1.0 / sqrt(3.0), 3e-7);
+  CHECK(fabs(s[1].rms - 1.0 / sqrt(3.0)) > 1e-9); /* it is the trapezoidal value */
+  CHECK_NEAR(s[1].max, 1.0, 0.0);
+  CHECK_NEAR(s[1].t_min, 0.0, 0.0);
+  CHECK_NEAR(s[2].rms, 2.5, 1e-12);
+  CHECK_NEAR(s[2].max_abs, 2.5, 0.0);
+
+  CHECK_INT(ttb_mkdirs(TEST_TMP, &err), TTB_OK);
+  CHECK_INT(ttb_summary_write(TEST_TMP "/s.csv", &r, s, &err), TTB_OK);
+  fp = fopen(TEST_TMP "/s.csv", "r");
+  CHECK(fp != NULL);
+  if (fp) {
+    double v[7];
+    CHECK(fgets(line, sizeof line, fp) != NULL);
+    CHECK_CONTAINS(line, "output,unit,max,t_max [s],min,t_min [s],max_abs,t_max_abs [s],rms");
+    CHECK(fgets(line, sizeof line, fp) != NULL);
+    CHECK_INT(sscanf(line, "sin,m,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3],
+                     &v[4], &v[5], &v[6]),
+              7);
+    CHECK_NEAR(v[6], 1.0 / sqrt(2.0), 1e-10);
+    CHECK_NEAR(v[3], 0.75, 1e-12);
+    fclose(fp);
+  }
+  ttb_summary_print(stdout, &r, s);
+
+  /* a single row */
+  r.nrow = 1;
+  ttb_summary_compute(&r, s);
+  CHECK_NEAR(s[2].rms, 2.5, 0.0);
+  ttb_record_free(&r);
+  return test_report("test_summary");
+}
