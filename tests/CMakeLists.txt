@@ -38,3 +38,4 @@ bad_model(duplicate_name "^ttbgen: duplicate_name.lua:3: 'x' is already declared
 add_test(NAME bad_model_missing_file
   COMMAND ${expect_failure} "^ttbgen: no_such_model.lua: cannot open the model file"
   $<TARGET_FILE:ttbgen> no_such_model.lua --out ${CMAKE_CURRENT_BINARY_DIR} WORKING_DIRECTORY ${bad})
+add_subdirectory(models)

@@ -3,6 +3,7 @@
 add_library(ttb_test_models STATIC test_models.c)
 set_target_properties(ttb_test_models PROPERTIES C_EXTENSIONS OFF)
 target_link_libraries(ttb_test_models PUBLIC libttb)
+target_include_directories(ttb_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 get_filename_component(TTB_RUNTIME_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../runtime" ABSOLUTE)
 
