@@ -5,8 +5,9 @@
 -- one-term solution). The force P acts downward at x = v t while 0 <= x <= L:
 --   T = 1/2 mu sum qi'^2,  V = 1/2 EI sum (i pi/L)^4 qi^2,  Q_i = -P phi_i(v t).
 -- Closed form (undamped, one mode, from rest): with alpha = v / (2 f_1 L),
---   w(L/2, t) / w_0 = [sin(pi v t / L) - alpha sin(omega_1 t)] / (1 - alpha^2),
---   w_0 = 2 P L^3 / (pi^4 EI); the peak 1.743 w_0 is reached at alpha = 0.618.
+--   w(L/2, t) / w_1 = [sin(pi v t / L) - alpha sin(omega_1 t)] / (1 - alpha^2),
+--   w_1 = 2 P L^3 / (pi^4 EI) the one-mode static deflection. Against the exact
+--   static deflection w_st = P L^3 / (48 EI), the peak DAF is 1.743 at alpha = 0.618.
 local beam = require "ttb.beam"
 
 local p = params {
@@ -26,4 +27,4 @@ duration(p.L / p.v)
 
 output("midspan", b:w(p.L / 2), "m")
 output("midspan_acc", ddot(b:w(p.L / 2)), "m/s^2")
-output("static_midspan_one_mode", -2 * p.P * p.L ^ 3 / (pi ^ 4 * p.EI), "m")
+output("daf", b:w(p.L / 2) / (-p.P * p.L ^ 3 / (48 * p.EI)), "-")

@@ -31,7 +31,9 @@ local p = params {
 }
 
 local yv, th = coord("yv", "m"), coord("th", "rad")
-local b = beam.simply_supported { name = "beam", L = p.L, EI = p.E * p.I, mu = p.mu, modes = 8 }
+-- Three modes: the paper's RK4 step of 0.01 s is stable only while omega_n dt < 2.8,
+-- i.e. up to the third mode (omega_3 = 216 rad/s); the fourth (384 rad/s) would blow up.
+local b = beam.simply_supported { name = "beam", L = p.L, EI = p.E * p.I, mu = p.mu, modes = 3 }
 
 local x1 = p.v * t
 local x2 = x1 - p.d
@@ -51,4 +53,6 @@ output("body_vel", dot(yv), "m/s")
 output("body_acc", ddot(yv), "m/s^2")
 output("body_pitch", th, "rad", { relative = true })
 output("midspan", b:w(p.L / 2), "m")
-output("front_contact_force", p.k * (yv + p.d / 2 * th - w1) - p.Mw * (p.g + ddot(w1)), "N")
+-- the front wheel's load on the beam (downward positive): weight, inertia, spring and damper
+local e1 = yv + p.d / 2 * th - w1
+output("front_wheel_load", p.Mw * (p.g + ddot(w1)) - p.k * e1 - p.c * dot(e1), "N")

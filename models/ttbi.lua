@@ -19,5 +19,6 @@ local pc = params {
 }
 
 ttbi.assemble(p, function(rails)
-  return contact.hertz { rails = rails, k_H = pc.k_H, k_Hz = p.k_Hz, b = p.b }
+  return contact.hertz { rails = rails, k_H = pc.k_H, k_Hz = p.k_Hz, b = p.b,
+                        zeta = contact.smooth }
 end)

@@ -15,5 +15,6 @@ local contact = require "ttb.contact"
 local p = ttbi.parameters()
 
 ttbi.assemble(p, function(rails)
-  return contact.rigid { rails = rails, k_Hz = p.k_Hz, b = p.b, g = p.g }
+  return contact.rigid { rails = rails, k_Hz = p.k_Hz, b = p.b, g = p.g,
+                        zeta = contact.smooth }
 end)

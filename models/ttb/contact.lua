@@ -4,8 +4,9 @@
 -- rail s with deflection w_r,s(x, t) (zero off the span, ttb.beam) and
 -- vertical irregularity zeta_s(x), so the rail top under wheel s is at
 --   u_s = w_r,s(x_k, t) + zeta_s(x_k).
--- zeta_s is a Lua function of the position returning an expression; it
--- defaults to zero (the hook for measured or generated profiles).
+-- zeta = { [1] = zeta_R, [-1] = zeta_L }, Lua functions of the position
+-- returning expressions: the hook for measured or generated profiles;
+-- contact.smooth (both zero) is the default.
 -- Both variants ground the lateral motion with a spring k_Hz per wheelset,
 -- e = r_wkz (the paper has no lateral wheel-rail force).
 --
@@ -32,13 +33,19 @@ Base.__index = Base
 
 local function zero() return 0 end
 
+contact.smooth = { [1] = zero, [-1] = zero }
+
 local function new(opts, methods)
   local c = setmetatable({}, methods)
   c.rails, c.b, c.k_Hz = opts.rails, opts.b, opts.k_Hz
-  assert(c.rails and c.rails[1] and c.rails[-1], "contact: rails = { [1] = right, [-1] = left }")
+  if not (c.rails and c.rails[1] and c.rails[-1]) then
+    fail("contact: rails must be { [1] = right rail, [-1] = left rail }")
+  end
   require_nonnegative(c.b, "half contact distance b")
-  local zeta = opts.zeta or {}
-  c.zeta = { [1] = zeta[1] or zero, [-1] = zeta[-1] or zero }
+  c.zeta = opts.zeta or contact.smooth
+  if not (c.zeta[1] and c.zeta[-1]) then
+    fail("contact: zeta must be { [1] = right profile, [-1] = left profile }")
+  end
   return c
 end
 
@@ -54,7 +61,7 @@ end
 local Hertz = setmetatable({}, Base)
 Hertz.__index = Hertz
 
--- opts: rails = { [1] = beam, [-1] = beam }, k_H, k_Hz, b, zeta (optional).
+-- opts: rails = { [1] = beam, [-1] = beam }, k_H, k_Hz, b, zeta (default smooth).
 function contact.hertz(opts)
   local c = new(opts, Hertz)
   c.k_H = opts.k_H
@@ -80,7 +87,7 @@ end
 local Rigid = setmetatable({}, Base)
 Rigid.__index = Rigid
 
--- opts: rails, k_Hz, b, g (for the contact forces), zeta (optional).
+-- opts: rails, k_Hz, b, g (for the contact forces), zeta (default smooth).
 function contact.rigid(opts)
   local c = new(opts, Rigid)
   c.g = opts.g

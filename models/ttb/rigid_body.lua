@@ -28,7 +28,7 @@ local MOTIONS = {
 -- y, z, pitch, roll (see above).
 function rigid_body.new(opts)
   local b = setmetatable({}, M)
-  b.name = assert(opts.name, "rigid_body: name is required")
+  b.name = opts.name or fail("rigid_body: name is required")
   b.m = opts.m
   require_nonnegative(b.m, b.name .. " mass")
   b.T = 0
