@@ -96,6 +96,13 @@ int moving_force_outputs(double t, const double *x, const double *xdot, const do
   return 0;
 }
 
+int moving_force_mass(double t, const double *q, const double *p, const double *w, double *M) {
+  (void)t; (void)q; (void)p; (void)w;
+  memset(M, 0, sizeof(double) * 1);
+  M[0] = p[4];
+  return 0;
+}
+
 int moving_force_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
   (void)t; (void)q; (void)p; (void)w;
@@ -128,22 +135,49 @@ static const int moving_force_stiff_row[] = {0};
 static const ttb_sparsity moving_force_stiff_sparsity = {1, 1, moving_force_stiff_colind, moving_force_stiff_row};
 static const ttb_sparsity moving_force_jac_sparsity = {2, 2, moving_force_jac_colind, moving_force_jac_row};
 
+static const char *const moving_force_input_names[] = {0};
+static const char *const moving_force_input_units[] = {0};
+static const char *const moving_force_report_names[] = {0};
+static const char *const moving_force_report_units[] = {0};
 const ttb_model moving_force_model = {
-  TTB_MODEL_ABI, "moving_force", "models/moving_force.lua", "e3d9f7972ec370e3",
-  1, 2, 6, 0, 3, 7,
-  TTB_MASS_CONSTANT, 0,
-  moving_force_coord_names,
-  moving_force_coord_units,
-  moving_force_param_names,
-  moving_force_param_units,
-  moving_force_param_descr,
-  moving_force_param_defaults,
-  moving_force_fit_params,
-  moving_force_output_names,
-  moving_force_output_units,
-  moving_force_output_relative,
-  &moving_force_jac_sparsity, &moving_force_stiff_sparsity,
-  moving_force_duration,
-  moving_force_precompute, moving_force_rhs, moving_force_jac_x,
-  0, moving_force_outputs, moving_force_static_residual
+  .abi = TTB_MODEL_ABI,
+  .name = "moving_force",
+  .source = "models/moving_force.lua",
+  .hash = "e3d9f7972ec370e3",
+  .nq = 1,
+  .nx = 2,
+  .np = 6,
+  .nfit = 0,
+  .ny = 3,
+  .nwork = 7,
+  .mass_kind = TTB_MASS_CONSTANT,
+  .mass_rank = 0,
+  .coord_names = moving_force_coord_names,
+  .coord_units = moving_force_coord_units,
+  .param_names = moving_force_param_names,
+  .param_units = moving_force_param_units,
+  .param_descr = moving_force_param_descr,
+  .param_defaults = moving_force_param_defaults,
+  .fit_params = moving_force_fit_params,
+  .output_names = moving_force_output_names,
+  .output_units = moving_force_output_units,
+  .output_relative = moving_force_output_relative,
+  .input_names = moving_force_input_names,
+  .input_units = moving_force_input_units,
+  .report_names = moving_force_report_names,
+  .report_units = moving_force_report_units,
+  .ninput = 0,
+  .input_base = 2,
+  .nreport = 0,
+  .jac_x_sparsity = &moving_force_jac_sparsity,
+  .stiff_sparsity = &moving_force_stiff_sparsity,
+  .duration = moving_force_duration,
+  .precompute = moving_force_precompute,
+  .rhs = moving_force_rhs,
+  .jac_x = moving_force_jac_x,
+  .outputs = moving_force_outputs,
+  .mass = moving_force_mass,
+  .static_residual = moving_force_static_residual,
+  .jac_p = 0,
+  .reports = 0,
 };

@@ -132,6 +132,19 @@ int pendulum_cart_outputs(double t, const double *x, const double *xdot, const d
   return 0;
 }
 
+int pendulum_cart_mass(double t, const double *q, const double *p, const double *w, double *M) {
+  (void)t; (void)q; (void)p; (void)w;
+  memset(M, 0, sizeof(double) * 4);
+  M[0] = w[2];
+  const double t0 = cos(q[1]);
+  const double t1 = w[0] * t0;
+  M[1] = t1;
+  M[2] = t1;
+  const double t2 = sin(q[1]);
+  M[3] = (w[3] * (t2 * t2) + (t0 * t0) * w[3]) * p[4];
+  return 0;
+}
+
 int pendulum_cart_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
   (void)t; (void)q; (void)p; (void)w;
@@ -165,22 +178,49 @@ static const int pendulum_cart_stiff_row[] = {1};
 static const ttb_sparsity pendulum_cart_stiff_sparsity = {2, 2, pendulum_cart_stiff_colind, pendulum_cart_stiff_row};
 static const ttb_sparsity pendulum_cart_jac_sparsity = {4, 4, pendulum_cart_jac_colind, pendulum_cart_jac_row};
 
+static const char *const pendulum_cart_input_names[] = {0};
+static const char *const pendulum_cart_input_units[] = {0};
+static const char *const pendulum_cart_report_names[] = {0};
+static const char *const pendulum_cart_report_units[] = {0};
 const ttb_model pendulum_cart_model = {
-  TTB_MODEL_ABI, "pendulum_cart", "models/pendulum_cart.lua", "c8a97b8a7561aed5",
-  2, 4, 6, 0, 3, 8,
-  TTB_MASS_STATE, 0,
-  pendulum_cart_coord_names,
-  pendulum_cart_coord_units,
-  pendulum_cart_param_names,
-  pendulum_cart_param_units,
-  pendulum_cart_param_descr,
-  pendulum_cart_param_defaults,
-  pendulum_cart_fit_params,
-  pendulum_cart_output_names,
-  pendulum_cart_output_units,
-  pendulum_cart_output_relative,
-  &pendulum_cart_jac_sparsity, &pendulum_cart_stiff_sparsity,
-  pendulum_cart_duration,
-  pendulum_cart_precompute, pendulum_cart_rhs, pendulum_cart_jac_x,
-  0, pendulum_cart_outputs, pendulum_cart_static_residual
+  .abi = TTB_MODEL_ABI,
+  .name = "pendulum_cart",
+  .source = "models/pendulum_cart.lua",
+  .hash = "c8a97b8a7561aed5",
+  .nq = 2,
+  .nx = 4,
+  .np = 6,
+  .nfit = 0,
+  .ny = 3,
+  .nwork = 8,
+  .mass_kind = TTB_MASS_STATE,
+  .mass_rank = 0,
+  .coord_names = pendulum_cart_coord_names,
+  .coord_units = pendulum_cart_coord_units,
+  .param_names = pendulum_cart_param_names,
+  .param_units = pendulum_cart_param_units,
+  .param_descr = pendulum_cart_param_descr,
+  .param_defaults = pendulum_cart_param_defaults,
+  .fit_params = pendulum_cart_fit_params,
+  .output_names = pendulum_cart_output_names,
+  .output_units = pendulum_cart_output_units,
+  .output_relative = pendulum_cart_output_relative,
+  .input_names = pendulum_cart_input_names,
+  .input_units = pendulum_cart_input_units,
+  .report_names = pendulum_cart_report_names,
+  .report_units = pendulum_cart_report_units,
+  .ninput = 0,
+  .input_base = 0,
+  .nreport = 0,
+  .jac_x_sparsity = &pendulum_cart_jac_sparsity,
+  .stiff_sparsity = &pendulum_cart_stiff_sparsity,
+  .duration = pendulum_cart_duration,
+  .precompute = pendulum_cart_precompute,
+  .rhs = pendulum_cart_rhs,
+  .jac_x = pendulum_cart_jac_x,
+  .outputs = pendulum_cart_outputs,
+  .mass = pendulum_cart_mass,
+  .static_residual = pendulum_cart_static_residual,
+  .jac_p = 0,
+  .reports = 0,
 };

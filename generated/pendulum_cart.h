@@ -19,6 +19,7 @@ int pendulum_cart_outputs(double t, const double *x, const double *xdot, const d
     const double *w, double *y);
 int pendulum_cart_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
+int pendulum_cart_mass(double t, const double *q, const double *p, const double *w, double *M);
 int pendulum_cart_duration(const double *p, double *t_end);
 
 #endif

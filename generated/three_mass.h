@@ -20,6 +20,7 @@ int three_mass_outputs(double t, const double *x, const double *xdot, const doub
     const double *w, double *y);
 int three_mass_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
+int three_mass_mass(double t, const double *q, const double *p, const double *w, double *M);
 int three_mass_duration(const double *p, double *t_end);
 
 #endif

@@ -135,6 +135,14 @@ int two_mass_chain_outputs(double t, const double *x, const double *xdot, const 
   return 0;
 }
 
+int two_mass_chain_mass(double t, const double *q, const double *p, const double *w, double *M) {
+  (void)t; (void)q; (void)p; (void)w;
+  memset(M, 0, sizeof(double) * 4);
+  M[0] = p[7];
+  M[3] = p[8];
+  return 0;
+}
+
 int two_mass_chain_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
   (void)t; (void)q; (void)p; (void)w;
@@ -172,22 +180,49 @@ static const int two_mass_chain_stiff_row[] = {0, 1, 0, 1};
 static const ttb_sparsity two_mass_chain_stiff_sparsity = {2, 2, two_mass_chain_stiff_colind, two_mass_chain_stiff_row};
 static const ttb_sparsity two_mass_chain_jac_sparsity = {4, 4, two_mass_chain_jac_colind, two_mass_chain_jac_row};
 
+static const char *const two_mass_chain_input_names[] = {0};
+static const char *const two_mass_chain_input_units[] = {0};
+static const char *const two_mass_chain_report_names[] = {0};
+static const char *const two_mass_chain_report_units[] = {0};
 const ttb_model two_mass_chain_model = {
-  TTB_MODEL_ABI, "two_mass_chain", "models/two_mass_chain.lua", "9665984044bfa295",
-  2, 4, 9, 2, 3, 10,
-  TTB_MASS_CONSTANT, 0,
-  two_mass_chain_coord_names,
-  two_mass_chain_coord_units,
-  two_mass_chain_param_names,
-  two_mass_chain_param_units,
-  two_mass_chain_param_descr,
-  two_mass_chain_param_defaults,
-  two_mass_chain_fit_params,
-  two_mass_chain_output_names,
-  two_mass_chain_output_units,
-  two_mass_chain_output_relative,
-  &two_mass_chain_jac_sparsity, &two_mass_chain_stiff_sparsity,
-  two_mass_chain_duration,
-  two_mass_chain_precompute, two_mass_chain_rhs, two_mass_chain_jac_x,
-  two_mass_chain_jac_p, two_mass_chain_outputs, two_mass_chain_static_residual
+  .abi = TTB_MODEL_ABI,
+  .name = "two_mass_chain",
+  .source = "models/two_mass_chain.lua",
+  .hash = "9665984044bfa295",
+  .nq = 2,
+  .nx = 4,
+  .np = 9,
+  .nfit = 2,
+  .ny = 3,
+  .nwork = 10,
+  .mass_kind = TTB_MASS_CONSTANT,
+  .mass_rank = 0,
+  .coord_names = two_mass_chain_coord_names,
+  .coord_units = two_mass_chain_coord_units,
+  .param_names = two_mass_chain_param_names,
+  .param_units = two_mass_chain_param_units,
+  .param_descr = two_mass_chain_param_descr,
+  .param_defaults = two_mass_chain_param_defaults,
+  .fit_params = two_mass_chain_fit_params,
+  .output_names = two_mass_chain_output_names,
+  .output_units = two_mass_chain_output_units,
+  .output_relative = two_mass_chain_output_relative,
+  .input_names = two_mass_chain_input_names,
+  .input_units = two_mass_chain_input_units,
+  .report_names = two_mass_chain_report_names,
+  .report_units = two_mass_chain_report_units,
+  .ninput = 0,
+  .input_base = 4,
+  .nreport = 0,
+  .jac_x_sparsity = &two_mass_chain_jac_sparsity,
+  .stiff_sparsity = &two_mass_chain_stiff_sparsity,
+  .duration = two_mass_chain_duration,
+  .precompute = two_mass_chain_precompute,
+  .rhs = two_mass_chain_rhs,
+  .jac_x = two_mass_chain_jac_x,
+  .outputs = two_mass_chain_outputs,
+  .mass = two_mass_chain_mass,
+  .static_residual = two_mass_chain_static_residual,
+  .jac_p = two_mass_chain_jac_p,
+  .reports = 0,
 };

@@ -20,6 +20,7 @@ int two_mass_chain_outputs(double t, const double *x, const double *xdot, const 
     const double *w, double *y);
 int two_mass_chain_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
+int two_mass_chain_mass(double t, const double *q, const double *p, const double *w, double *M);
 int two_mass_chain_duration(const double *p, double *t_end);
 
 #endif

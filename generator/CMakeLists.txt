@@ -1,6 +1,7 @@
 # ttbgen: the model compiler (C++17, GiNaC, embedded Lua 5.4).
 add_library(ttbgen_core STATIC
-  functions.cpp lua_frontend.cpp lagrange.cpp dag.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp)
+  functions.cpp lua_frontend.cpp lagrange.cpp dag.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp
+  ${CMAKE_SOURCE_DIR}/runtime/ttb_spline.c)
 target_include_directories(ttbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC PkgConfig::LUA ${CMAKE_DL_LIBS})
 

@@ -91,6 +91,7 @@ std::string FunctionWriter::child(int node, std::string &out, bool in_sum) {
   bool named = names_.count(node) || is_leaf(n) || hoisted(dag_, node, hoist_);
   if (named) return (n.op == Op::Const && n.value < 0) ? "(" + r + ")" : r;
   bool atomic = n.op == Op::Call || n.op == Op::Sqrt || n.op == Op::Pow || n.op == Op::Span ||
+                n.op == Op::Input ||
                 (in_sum && n.op != Op::Add);
   return atomic ? r : "(" + r + ")";
 }
@@ -114,6 +115,10 @@ std::string FunctionWriter::expr(int node, std::string &out) {
     case Op::Sqrt: ops_ += 1; return "sqrt(" + a[0] + ")";
     case Op::Pow: ops_ += 1; return "pow(" + a[0] + ", " + a[1] + ")";
     case Op::Call: ops_ += 1; return n.fn + "(" + a[0] + ")";
+    case Op::Input:
+      ops_ += 10;
+      return "input_value(w, " + std::to_string(n.index) + ", " + std::to_string(int(n.value)) +
+             ", " + a[0] + ")";
     case Op::Span:
       ops_ += 2;
       return "(" + a[0] + " >= " + a[1] + " && " + a[0] + " <= " + a[2] + " ? 1.0 : 0.0)";

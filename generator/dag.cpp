@@ -152,6 +152,14 @@ int Dag::from(const ex &e) {
     id = from_mul(e);
   } else if (is_a<power>(e)) {
     id = from_power(e.op(0), e.op(1));
+  } else if (is_ex_the_function(e, input)) {
+    Node n;
+    n.op = Op::Input;
+    n.index = ex_to<numeric>(e.op(0)).to_int();
+    n.value = ex_to<numeric>(e.op(1)).to_int();
+    n.args = {from(e.op(2))};
+    n.level = Level::Time;  // tables are bound after the precompute
+    id = intern(n);
   } else if (is_ex_the_function(e, span)) {
     id = make(Op::Span, {from(e.op(0)), from(e.op(1)), from(e.op(2))});
   } else if (int m = multiple_angle(e); m >= 0) {

@@ -29,7 +29,8 @@ enum class Op {
   Accel,  // q''[index]
   Add, Mul, Div, Neg, Sqrt, Pow,
   Call,   // fn(args)
-  Span    // args: x, a, b
+  Span,   // args: x, a, b
+  Input   // input index, derivative order value, at args[0]; never below time level
 };
 
 struct Node {

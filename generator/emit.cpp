@@ -88,6 +88,9 @@ class Emitter {
   std::string fn_outputs();
   std::string fn_static();
   std::string fn_duration();
+  std::string fn_mass();
+  std::string fn_reports();
+  std::string input_helper() const;
   std::string fn_precompute();
   std::string descriptor(const std::string &hash);
   std::string header(const std::string &hash) const;
@@ -126,6 +129,7 @@ class Emitter {
   std::vector<int> component_;      // coupling components of M, for sparsity
   std::vector<std::pair<int, int>> mass_entries_;  // lower (i, j) of the per-evaluation M
   int nctx_ = 0;
+  int input_base_ = 0;
   std::string name_;
   std::string tables_;  // file-scope index tables used by the functions
   Sparse jac_pattern_, stiff_pattern_;
@@ -175,7 +179,8 @@ void Emitter::plan_mass() {
   }
   component_.resize(nq_);
   for (int i = 0; i < nq_; ++i) component_[i] = find(i);
-  work_ = std::make_unique<WorkSlots>(factor_size);
+  input_base_ = factor_size;
+  work_ = std::make_unique<WorkSlots>(factor_size + int(m_.inputs.size()));
 }
 
 // Rows of M^-1 b that can be non-zero when b is non-zero on `rows`.
@@ -461,6 +466,39 @@ std::string Emitter::fn_duration() {
   return "int " + name_ + "_duration(const double *p, double *t_end) {\n  (void)p;\n" + body_ + "}\n\n";
 }
 
+std::string Emitter::fn_mass() {
+  FunctionWriter w = writer("?", "q");
+  w.text("  memset(M, 0, sizeof(double) * " + str(nq_ * nq_) + ");\n");
+  for (int j = 0; j < nq_; ++j)
+    for (int i = 0; i < nq_; ++i)
+      if (!eq_.M[i][j].is_zero()) w.assign("M[" + str(i + j * nq_) + "]", dag_.from(eq_.M[i][j]));
+  w.text("  return 0;\n");
+  std::string body_ = w.body();
+  record("mass", w);
+  return "int " + name_ +
+         "_mass(double t, const double *q, const double *p, const double *w, double *M) {\n"
+         "  (void)t; (void)q; (void)p; (void)w;\n" +
+         body_ + "}\n\n";
+}
+
+std::string Emitter::fn_reports() {
+  FunctionWriter w = writer("?", "x", false);  // called without w
+  for (size_t i = 0; i < m_.reports.size(); ++i)
+    w.assign("r[" + str(i) + "]", dag_.from(m_.reports[i].value));
+  w.text("  return 0;\n");
+  std::string body_ = w.body();
+  record("reports", w);
+  return "int " + name_ + "_reports(const double *p, double *r) {\n  (void)p;\n" + body_ + "}\n\n";
+}
+
+// Input k's table sits where w[input_base + k] says (bound by the runtime).
+std::string Emitter::input_helper() const {
+  if (m_.inputs.empty()) return "";
+  return "static double input_value(const double *w, int k, int order, double x) {\n"
+         "  const long at = (long)w[" + str(input_base_) + " + k];\n"
+         "  return at > 0 ? ttb_spline_eval(w + at, order, x) : 0.0;\n}\n\n";
+}
+
 // Runs last: every other function has named the parameter-level nodes it reads.
 std::string Emitter::fn_precompute() {
   FunctionWriter w(
@@ -526,7 +564,9 @@ std::string Emitter::header(const std::string &hash) const {
        "    const double *w, double *y);\n";
   c += "int " + n + "_static_residual(double t, const double *q, const double *p, const double *w,\n"
        "    double *g, double *K);\n";
+  c += "int " + n + "_mass(double t, const double *q, const double *p, const double *w, double *M);\n";
   if (m_.has_duration) c += "int " + n + "_duration(const double *p, double *t_end);\n";
+  if (!m_.reports.empty()) c += "int " + n + "_reports(const double *p, double *r);\n";
   c += "\n#endif\n";
   return c;
 }
@@ -564,20 +604,41 @@ std::string Emitter::descriptor(const std::string &hash) {
   c += "static const ttb_sparsity " + n + "_jac_sparsity = {" + str(jac_pattern_.nrow) + ", " +
        str(jac_pattern_.ncol) + ", " + n + "_jac_colind, " + n + "_jac_row};\n\n";
   const char *kinds[] = {"TTB_MASS_CONSTANT", "TTB_MASS_TIME", "TTB_MASS_STATE"};
+  c += names("input_names", [&](size_t i) { return m_.inputs[i].name; }, m_.inputs.size());
+  c += names("input_units", [&](size_t i) { return m_.inputs[i].unit; }, m_.inputs.size());
+  c += names("report_names", [&](size_t i) { return m_.reports[i].name; }, m_.reports.size());
+  c += names("report_units", [&](size_t i) { return m_.reports[i].unit; }, m_.reports.size());
+  auto field = [&](const std::string &f, const std::string &v) { c += "  ." + f + " = " + v + ",\n"; };
+  auto own = [&](const std::string &f) { field(f, n + "_" + f); };
   c += "const ttb_model " + n + "_model = {\n";
-  c += "  TTB_MODEL_ABI, " + c_string(n) + ", " + c_string(m_.source) + ", " + c_string(hash) + ",\n";
-  c += "  " + str(nq_) + ", " + str(2 * nq_) + ", " + str(np) + ", " + str(fit_.size()) + ", " +
-       str(ny) + ", " + str(work_->end()) + ",\n";
-  c += "  " + std::string(kinds[int(eq_.mass_kind)]) + ", " + str(rank_) + ",\n";
+  field("abi", "TTB_MODEL_ABI");
+  field("name", c_string(n));
+  field("source", c_string(m_.source));
+  field("hash", c_string(hash));
+  field("nq", str(nq_));
+  field("nx", str(2 * nq_));
+  field("np", str(np));
+  field("nfit", str(fit_.size()));
+  field("ny", str(ny));
+  field("nwork", str(work_->end()));
+  field("mass_kind", kinds[int(eq_.mass_kind)]);
+  field("mass_rank", str(rank_));
   for (const char *f : {"coord_names", "coord_units", "param_names", "param_units", "param_descr",
                         "param_defaults", "fit_params", "output_names", "output_units",
-                        "output_relative"})
-    c += "  " + n + "_" + f + ",\n";
-  c += "  &" + n + "_jac_sparsity, &" + n + "_stiff_sparsity,\n";
-  c += "  " + (m_.has_duration ? n + "_duration" : std::string("0")) + ",\n";
-  c += "  " + n + "_precompute, " + n + "_rhs, " + n + "_jac_x,\n";
-  c += "  " + (fit_.empty() ? std::string("0") : n + "_jac_p") + ", " + n + "_outputs, " + n +
-       "_static_residual\n};\n";
+                        "output_relative", "input_names", "input_units", "report_names",
+                        "report_units"})
+    own(f);
+  field("ninput", str(m_.inputs.size()));
+  field("input_base", str(input_base_));
+  field("nreport", str(m_.reports.size()));
+  field("jac_x_sparsity", "&" + n + "_jac_sparsity");
+  field("stiff_sparsity", "&" + n + "_stiff_sparsity");
+  field("duration", m_.has_duration ? n + "_duration" : "0");
+  for (const char *f : {"precompute", "rhs", "jac_x", "outputs", "mass", "static_residual"})
+    field(f, n + "_" + f);
+  field("jac_p", fit_.empty() ? "0" : n + "_jac_p");
+  field("reports", m_.reports.empty() ? "0" : n + "_reports");
+  c += "};\n";
   return c;
 }
 
@@ -587,7 +648,9 @@ EmittedModel Emitter::run(const std::string &hash) {
   functions += fn_jac_x();
   if (!fit_.empty()) functions += fn_jac_p();
   functions += fn_outputs();
+  functions += fn_mass();
   functions += fn_static();
+  if (!m_.reports.empty()) functions += fn_reports();
   if (m_.has_duration) functions += fn_duration();
   std::string pre = fn_precompute();  // last: the others have named the work slots
   EmittedModel out;
@@ -603,10 +666,12 @@ EmittedModel Emitter::run(const std::string &hash) {
                                                                              : "state-dependent");
   c += rank_ ? ", solved as M0 + V V^T with " + str(rank_) + " columns. */\n"
              : (full_ ? ", factorised at every evaluation. */\n" : ", factorised once. */\n");
-  c += "#include <math.h>\n#include <string.h>\n\n#include \"" + name_ + ".h\"\n\n";
+  c += "#include <math.h>\n#include <string.h>\n\n#include \"" + name_ + ".h\"\n";
+  if (!m_.inputs.empty()) c += "#include \"ttb_spline.h\"\n";
+  c += "\n";
   c += c_array("int", name_ + "_jac_colind", jac_pattern_.colind, [](int v) { return str(v); });
   c += c_array("int", name_ + "_jac_row", jac_pattern_.row, [](int v) { return str(v); });
-  c += tables_ + "\n" + helpers + pre + functions + descriptor(hash);
+  c += tables_ + "\n" + input_helper() + helpers + pre + functions + descriptor(hash);
   return out;
 }
 

@@ -1,5 +1,9 @@
 #include "functions.h"
 
+#include <map>
+
+#include "../runtime/ttb_spline.h"
+
 #include <algorithm>
 #include <sstream>
 #include <vector>
@@ -22,6 +26,25 @@ static ex span_evalf(const ex &x, const ex &a, const ex &b) {
 static ex span_deriv(const ex &, const ex &, const ex &, unsigned) { return 0; }
 
 REGISTER_FUNCTION(span, eval_func(span_eval).evalf_func(span_evalf).derivative_func(span_deriv))
+
+static std::map<int, const double *> input_tables;
+
+void bind_input_table(int k, const double *table) { input_tables[k] = table; }
+void unbind_input_tables() { input_tables.clear(); }
+
+static ex input_evalf(const ex &k, const ex &n, const ex &x) {
+  ex xv = x.evalf();
+  if (!is_a<numeric>(k) || !is_a<numeric>(n) || !is_a<numeric>(xv)) return input(k, n, x).hold();
+  auto it = input_tables.find(ex_to<numeric>(k).to_int());
+  if (it == input_tables.end()) return 0;
+  return numeric(ttb_spline_eval(it->second, ex_to<numeric>(n).to_int(), ex_to<numeric>(xv).to_double()));
+}
+
+static ex input_deriv(const ex &k, const ex &n, const ex &x, unsigned param) {
+  return param == 2 ? input(k, n + 1, x) : ex(0);
+}
+
+REGISTER_FUNCTION(input, evalf_func(input_evalf).derivative_func(input_deriv))
 }  // namespace ttb
 
 namespace ttb {

@@ -12,6 +12,14 @@
 
 namespace ttb {
 DECLARE_FUNCTION_3P(span)
+
+// input(k, n, x): the n-th derivative of the model's input k (a function of
+// position, e.g. a rail irregularity) at x; d/dx input(k, n, x) = input(k, n + 1, x).
+// Numerically it is the spline table bound to k (bind_input_table), zero when
+// none is bound: only the verification stage binds tables.
+DECLARE_FUNCTION_3P(input)
+void bind_input_table(int k, const double *table);
+void unbind_input_tables();
 }
 
 namespace ttb {

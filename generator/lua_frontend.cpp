@@ -443,6 +443,55 @@ int l_output(lua_State *L) {
   return 0;
 }
 
+// report("name", e, "unit"): a derived quantity of the parameters.
+int l_report(lua_State *L) {
+  Frontend &f = frontend(L);
+  std::string name = luaL_checkstring(L, 1);
+  if (!valid_name(name)) fail(L, "report name '" + name + "' is not an identifier");
+  for (const Report &r : f.model.reports)
+    if (r.name == name) fail(L, "report '" + name + "' is declared twice, first at " + r.where);
+  Report r;
+  r.name = name;
+  r.value = to_ex(L, 2, "report");
+  if (depends(f.model, r.value).any_state()) fail(L, "report '" + name + "' must depend on parameters only");
+  r.unit = luaL_optstring(L, 3, "");
+  r.where = place(L);
+  f.model.reports.push_back(r);
+  return 0;
+}
+
+int input_call(lua_State *L) {
+  lua_getfield(L, 1, "index");
+  int k = int(lua_tointeger(L, -1));
+  lua_pop(L, 1);
+  push_ex(L, input(k, 0, to_ex(L, 2, "input position")));
+  return 1;
+}
+
+// input("name", "unit", "meaning") -> a function of position, zeta(x); its
+// derivatives follow from dot() and ddot() through the chain rule.
+int l_input(lua_State *L) {
+  Frontend &f = frontend(L);
+  std::string name = luaL_checkstring(L, 1);
+  claim_name(L, name, "input");
+  Input in;
+  in.name = name;
+  in.unit = luaL_optstring(L, 2, "");
+  in.meaning = luaL_optstring(L, 3, "");
+  in.where = place(L);
+  f.model.inputs.push_back(in);
+  lua_newtable(L);
+  lua_pushinteger(L, lua_Integer(f.model.inputs.size() - 1));
+  lua_setfield(L, -2, "index");
+  lua_pushstring(L, name.c_str());
+  lua_setfield(L, -2, "name");
+  lua_newtable(L);
+  lua_pushcfunction(L, guard<input_call>);
+  lua_setfield(L, -2, "__call");
+  lua_setmetatable(L, -2);
+  return 1;
+}
+
 int l_duration(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = to_ex(L, 1, "duration");
@@ -593,7 +642,8 @@ void build_sandbox(lua_State *L, Frontend &f) {
       {"kinetic", guard<l_kinetic>},       {"potential", guard<l_potential>},
       {"dissipation", guard<l_dissipation>}, {"load", guard<l_load>},
       {"force", guard<l_force>},           {"output", guard<l_output>},
-      {"duration", guard<l_duration>},     {"is_parameter", guard<l_is_parameter>},
+      {"duration", guard<l_duration>},     {"report", guard<l_report>},
+      {"input", guard<l_input>},     {"is_parameter", guard<l_is_parameter>},
       {"value", guard<l_value>},           {"parameters_in", guard<l_parameters_in>},
       {"require", guard<l_require>},       {"print", guard<l_print>},
       {"span", guard<l_span>},            {"fail", guard<l_fail>},

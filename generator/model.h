@@ -34,6 +34,19 @@ struct Output {
   bool relative = false;  // reported as change from its value at the initial time
 };
 
+// A function of position supplied at run time (a table), e.g. an irregularity.
+struct Input {
+  std::string name, unit, meaning;
+  SourcePlace where;
+};
+
+// A quantity of the parameters alone (a bare-beam frequency, a critical speed).
+struct Report {
+  std::string name, unit;
+  SourcePlace where;
+  GiNaC::ex value;
+};
+
 // One contribution to the kinetic energy, kept apart so that the mass-matrix
 // structure (constant part plus low-rank updates) can be read off it.
 struct KineticTerm {
@@ -51,6 +64,8 @@ struct Model {
   GiNaC::ex V = 0, D = 0;
   std::vector<GiNaC::ex> Q;  // generalised forces, one per coordinate
   std::vector<Output> outputs;
+  std::vector<Input> inputs;
+  std::vector<Report> reports;
   GiNaC::ex duration;        // default end time, a parameter expression
   bool has_duration = false;
 

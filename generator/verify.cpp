@@ -12,6 +12,7 @@
 #include "cwriter.h"
 #include "functions.h"
 #include "../runtime/ttb_model.h"
+#include "../runtime/ttb_spline.h"
 
 namespace ttb {
 using namespace GiNaC;
@@ -69,13 +70,18 @@ std::vector<double> dense_solve(std::vector<std::vector<double>> A, std::vector<
 class Checker {
  public:
   Checker(const Model &m, const Equations &eq, const ttb_model *d)
-      : m_(m), eq_(eq), d_(d), nq_(d->nq), nx_(d->nx), p_(d->param_defaults, d->param_defaults + d->np),
-        w_(std::max(1, d->nwork)) {}
+      : m_(m), eq_(eq), d_(d), nq_(d->nq), nx_(d->nx), p_(d->param_defaults, d->param_defaults + d->np) {
+    build_input_tables();
+    w_ = work(p_);
+  }
+  ~Checker() { unbind_input_tables(); }
 
   std::string run(int points);
 
  private:
   void precompute();
+  void build_input_tables();
+  std::vector<double> work(const std::vector<double> &p) const;
   std::vector<double> rhs(double t, const std::vector<double> &x) const;
   std::vector<double> rhs_p(double t, const std::vector<double> &x, const std::vector<double> &p) const;
   void check_close(const std::string &what, const std::vector<double> &got,
@@ -92,10 +98,45 @@ class Checker {
   const ttb_model *d_;
   int nq_, nx_;
   std::vector<double> p_, w_;
+  std::vector<std::vector<double>> tables_;  // one smooth test profile per input
 };
 
+// Each input gets a smooth profile (two harmonics, 1 mm) on [-1000, 1000] m,
+// bound both for the emitted code (in w) and for GiNaC's evaluation.
+void Checker::build_input_tables() {
+  const long npoints = 8001;
+  const double x0 = -1000, h = 0.25;
+  for (int k = 0; k < d_->ninput; ++k) {
+    std::vector<double> y(npoints), tab(TTB_SPLINE_SIZE(npoints));
+    for (long j = 0; j < npoints; ++j) {
+      double x = x0 + j * h;
+      y[j] = 1e-3 * (std::sin(2 * M_PI * x / 7.3 + k) + 0.3 * std::cos(2 * M_PI * x / 2.1));
+    }
+    ttb_spline_build(x0, h, npoints, y.data(), tab.data());
+    tables_.push_back(tab);
+  }
+  for (int k = 0; k < d_->ninput; ++k) bind_input_table(k, tables_[k].data());
+}
+
+// The work array for parameters p: precomputed, with the input tables after it.
+std::vector<double> Checker::work(const std::vector<double> &p) const {
+  size_t size = std::max(1, d_->nwork);
+  for (const auto &t : tables_) size += t.size();
+  std::vector<double> w(size, 0.0);
+  int s = d_->precompute(p.data(), w.data());
+  if (s != 0) return std::vector<double>();  // reported by precompute() below
+  size_t at = std::max(1, d_->nwork);
+  for (int k = 0; k < d_->ninput; ++k) {
+    w[d_->input_base + k] = double(at);
+    std::copy(tables_[k].begin(), tables_[k].end(), w.begin() + at);
+    at += tables_[k].size();
+  }
+  return w;
+}
+
 void Checker::precompute() {
-  int s = d_->precompute(p_.data(), w_.data());
+  std::vector<double> scratch(std::max(1, d_->nwork) + 1);
+  int s = d_->precompute(p_.data(), scratch.data());
   if (s > 0) {
     const Coord &c = m_.coords[s - 1];
     std::string negative;
@@ -120,8 +161,8 @@ std::vector<double> Checker::rhs(double t, const std::vector<double> &x) const {
 
 std::vector<double> Checker::rhs_p(double t, const std::vector<double> &x,
                                    const std::vector<double> &p) const {
-  std::vector<double> w(w_.size()), xd(nx_);
-  if (d_->precompute(p.data(), w.data()) || d_->rhs(t, x.data(), p.data(), w.data(), xd.data()))
+  std::vector<double> w = work(p), xd(nx_);
+  if (w.empty() || d_->rhs(t, x.data(), p.data(), w.data(), xd.data()))
     throw Error("a parameter step of the finite-difference check failed");
   return xd;
 }
@@ -194,6 +235,16 @@ void Checker::check_point(double t, const std::vector<double> &x) {
   want.insert(want.end(), qdd.begin(), qdd.end());
   check_close("rhs", xd, want, 1e-9, where);
 
+  // mass matrix
+  std::vector<double> Md(nq_ * nq_), Mg, Mr;
+  d_->mass(t, x.data(), p_.data(), w_.data(), Md.data());
+  for (int j = 0; j < nq_; ++j)
+    for (int i = 0; i < nq_; ++i) {
+      Mg.push_back(Md[i + j * nq_]);
+      Mr.push_back(M[i][j]);
+    }
+  check_close("mass", Mg, Mr, 1e-12, where);
+
   // outputs
   for (int i = 0; i < nq_; ++i) at[m_.coords[i].qdd] = numeric(qdd[i]);
   std::vector<double> y(std::max(1, d_->ny)), y_ref;
@@ -259,6 +310,12 @@ void Checker::check_point(double t, const std::vector<double> &x) {
 
 std::string Checker::run(int points) {
   precompute();
+  if (d_->nreport > 0) {
+    std::vector<double> r(d_->nreport), r_ref;
+    d_->reports(p_.data(), r.data());
+    for (const Report &rep : m_.reports) r_ref.push_back(value_of(rep.value, default_values(m_)));
+    check_close("reports", r, r_ref, 1e-12, "at the defaults");
+  }
   double t_end = 1;
   if (d_->duration) {
     d_->duration(p_.data(), &t_end);

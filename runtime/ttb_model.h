@@ -30,7 +30,7 @@
 extern "C" {
 #endif
 
-#define TTB_MODEL_ABI 1 /* bumped whenever this struct changes */
+#define TTB_MODEL_ABI 2 /* bumped whenever this struct changes */
 
 typedef struct ttb_sparsity {
   int nrow, ncol;
@@ -69,6 +69,15 @@ typedef struct ttb_model {
   const char *const *output_units; /* ny */
   const int *output_relative;      /* ny flags: report as change from the initial value */
 
+  int ninput;     /* inputs: functions of position (e.g. a rail irregularity) */
+  int input_base; /* w[input_base + k] holds the offset in w of input k's table
+                     (ttb_spline.h), 0 for none: the input is then zero */
+  const char *const *input_names;  /* ninput */
+  const char *const *input_units;  /* ninput */
+  int nreport;                     /* derived quantities of the parameters alone */
+  const char *const *report_names; /* nreport */
+  const char *const *report_units; /* nreport */
+
   const ttb_sparsity *jac_x_sparsity;  /* nx x nx pattern of dF/dx          */
   const ttb_sparsity *stiff_sparsity;  /* nq x nq pattern of dg/dq (static)  */
 
@@ -88,6 +97,10 @@ typedef struct ttb_model {
   /* y = outputs; xdot = F(t, x) as returned by rhs (outputs may use q''). */
   int (*outputs)(double t, const double *x, const double *xdot, const double *p,
                  const double *w, double *y);
+  /* M = the mass matrix at (t, q), dense nq x nq, column-major. */
+  int (*mass)(double t, const double *q, const double *p, const double *w, double *M);
+  /* r = the derived quantities (report() in the model file); NULL when none. */
+  int (*reports)(const double *p, double *r);
   /* Static equilibrium residual g(q) = dV/dq - Q(t, q, q' = 0) and its Jacobian
      K = dg/dq (values in stiff_sparsity order); either output may be NULL. */
   int (*static_residual)(double t, const double *q, const double *p, const double *w,

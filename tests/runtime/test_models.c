@@ -87,11 +87,14 @@ void test_osc_exact(const double *p, double x0, double v0, double t, double *x, 
 }
 
 const ttb_model TEST_OSC_SYMBOL = {
-    TEST_OSC_ABI, TEST_OSC_NAME, "tests/runtime/test_models.c", "0",
-    1, 2, 5, 0, 3, 2, TTB_MASS_CONSTANT, 0,
-    osc_coords, osc_coord_units, osc_pnames, osc_punits, osc_pdescr, osc_defaults, no_fit,
-    osc_ynames, osc_yunits, osc_relative, &dense2, &dense1,
-    osc_duration, osc_precompute, osc_rhs, osc_jac_x, 0, osc_outputs, osc_static};
+    .abi = TEST_OSC_ABI, .name = TEST_OSC_NAME, .source = "tests/runtime/test_models.c", .hash = "0",
+    .nq = 1, .nx = 2, .np = 5, .nfit = 0, .ny = 3, .nwork = 2, .mass_kind = TTB_MASS_CONSTANT,
+    .coord_names = osc_coords, .coord_units = osc_coord_units, .param_names = osc_pnames,
+    .param_units = osc_punits, .param_descr = osc_pdescr, .param_defaults = osc_defaults,
+    .fit_params = no_fit, .output_names = osc_ynames, .output_units = osc_yunits,
+    .output_relative = osc_relative, .jac_x_sparsity = &dense2, .stiff_sparsity = &dense1,
+    .duration = osc_duration, .precompute = osc_precompute, .rhs = osc_rhs, .jac_x = osc_jac_x,
+    .outputs = osc_outputs, .static_residual = osc_static};
 
 /* ---- test_chain ---- */
 static const char *const chain_coords[] = {"y_upper", "y_lower"};
@@ -147,11 +150,13 @@ static int chain_outputs(double t, const double *x, const double *xdot, const do
 
 static const int chain_relative[] = {0, 0};
 const ttb_model test_chain_model = {
-    TTB_MODEL_ABI, "test_chain", "tests/runtime/test_models.c", "0",
-    2, 4, 7, 0, 2, 0, TTB_MASS_CONSTANT, 0,
-    chain_coords, chain_coord_units, chain_pnames, chain_punits, chain_pdescr, chain_defaults,
-    no_fit, chain_coords, chain_coord_units, chain_relative, 0, &dense2,
-    0, chain_precompute, chain_rhs, 0, 0, chain_outputs, chain_static};
+    .abi = TTB_MODEL_ABI, .name = "test_chain", .source = "tests/runtime/test_models.c",
+    .hash = "0", .nq = 2, .nx = 4, .np = 7, .ny = 2, .mass_kind = TTB_MASS_CONSTANT,
+    .coord_names = chain_coords, .coord_units = chain_coord_units, .param_names = chain_pnames,
+    .param_units = chain_punits, .param_descr = chain_pdescr, .param_defaults = chain_defaults,
+    .fit_params = no_fit, .output_names = chain_coords, .output_units = chain_coord_units,
+    .output_relative = chain_relative, .stiff_sparsity = &dense2, .precompute = chain_precompute,
+    .rhs = chain_rhs, .outputs = chain_outputs, .static_residual = chain_static};
 
 /* ---- test_tan and test_pivot: one coordinate, no parameters ---- */
 static const char *const tan_coords[] = {"tanq"};
@@ -188,13 +193,15 @@ static int pivot_rhs(double t, const double *x, const double *p, const double *w
 }
 
 const ttb_model test_tan_model = {
-    TTB_MODEL_ABI, "test_tan", "tests/runtime/test_models.c", "0",
-    1, 2, 0, 0, 1, 0, TTB_MASS_CONSTANT, 0,
-    tan_coords, one_unit, 0, 0, 0, 0, no_fit, tan_coords, one_unit, one_relative, 0, 0,
-    0, no_precompute, tan_rhs, 0, 0, q_output, 0};
+    .abi = TTB_MODEL_ABI, .name = "test_tan", .source = "tests/runtime/test_models.c",
+    .hash = "0", .nq = 1, .nx = 2, .ny = 1, .mass_kind = TTB_MASS_CONSTANT,
+    .coord_names = tan_coords, .coord_units = one_unit, .fit_params = no_fit,
+    .output_names = tan_coords, .output_units = one_unit, .output_relative = one_relative,
+    .precompute = no_precompute, .rhs = tan_rhs, .outputs = q_output};
 
 const ttb_model test_pivot_model = {
-    TTB_MODEL_ABI, "test_pivot", "tests/runtime/test_models.c", "0",
-    1, 2, 0, 0, 1, 0, TTB_MASS_STATE, 0,
-    pivot_coords, one_unit, 0, 0, 0, 0, no_fit, pivot_coords, one_unit, one_relative, 0, 0,
-    0, no_precompute, pivot_rhs, 0, 0, q_output, 0};
+    .abi = TTB_MODEL_ABI, .name = "test_pivot", .source = "tests/runtime/test_models.c",
+    .hash = "0", .nq = 1, .nx = 2, .ny = 1, .mass_kind = TTB_MASS_STATE,
+    .coord_names = pivot_coords, .coord_units = one_unit, .fit_params = no_fit,
+    .output_names = pivot_coords, .output_units = one_unit, .output_relative = one_relative,
+    .precompute = no_precompute, .rhs = pivot_rhs, .outputs = q_output};
