@@ -17,10 +17,11 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 # Models shipped with the project: models/<name>.lua, emitted into generated/.
-set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain)
+set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain profile_follower)
 
 enable_testing()
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(tests)
 add_subdirectory(benchmarks)
+add_subdirectory(examples)

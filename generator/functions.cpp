@@ -1,5 +1,6 @@
 #include "functions.h"
 
+#include <cmath>
 #include <map>
 
 #include "../runtime/ttb_spline.h"
@@ -35,9 +36,11 @@ void unbind_input_tables() { input_tables.clear(); }
 static ex input_evalf(const ex &k, const ex &n, const ex &x) {
   ex xv = x.evalf();
   if (!is_a<numeric>(k) || !is_a<numeric>(n) || !is_a<numeric>(xv)) return input(k, n, x).hold();
-  auto it = input_tables.find(ex_to<numeric>(k).to_int());
+  // GiNaC hands evalf the arguments already evaluated: k and n arrive as floats
+  auto it = input_tables.find(int(std::lround(ex_to<numeric>(k).to_double())));
   if (it == input_tables.end()) return 0;
-  return numeric(ttb_spline_eval(it->second, ex_to<numeric>(n).to_int(), ex_to<numeric>(xv).to_double()));
+  int order = int(std::lround(ex_to<numeric>(n).to_double()));
+  return numeric(ttb_spline_eval(it->second, order, ex_to<numeric>(xv).to_double()));
 }
 
 static ex input_deriv(const ex &k, const ex &n, const ex &x, unsigned param) {

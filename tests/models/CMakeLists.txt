@@ -5,7 +5,7 @@ target_link_libraries(ttb_simulate PUBLIC libttb ttb_shipped)
 target_include_directories(ttb_simulate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
   ${CMAKE_SOURCE_DIR}/generated)
 
-foreach(name moving_force three_mass rk4_order energy)
+foreach(name moving_force three_mass rk4_order energy input)
   add_executable(test_${name} test_${name}.c)
   target_link_libraries(test_${name} PRIVATE ttb_simulate)
   add_test(NAME model_${name} COMMAND test_${name})

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "ttb_static.h"
+#include "ttb_work.h"
 
 int output_index(const ttb_model *m, const char *name) {
   int i;
@@ -53,19 +54,16 @@ static int record(void *ctx, double t, const double *x, const double *xdot, ttb_
   return 0;
 }
 
-int simulate(const ttb_model *m, const double *p, const double *x0, double t_end,
-             const ttb_integrate_opts *o, int out, history *h) {
-  double *w = calloc(m->nwork > 0 ? m->nwork : 1, sizeof(double));
+int simulate_with(const ttb_model *m, const double *p, const double *w, const double *x0,
+                  double t_end, const ttb_integrate_opts *o, int out, history *h) {
   double *x = calloc(m->nx, sizeof(double));
   double *y = calloc(m->ny, sizeof(double));
   recorder r;
-  ttb_error err = {0, "precompute failed: mass matrix not positive definite"};
-  int rc = m->precompute(p, w) ? TTB_EMODEL : TTB_OK;
+  ttb_error err = {0, ""};
+  int rc = TTB_OK;
   memset(h, 0, sizeof *h);
-  if (rc == TTB_OK) {
-    if (x0) memcpy(x, x0, sizeof(double) * m->nx);
-    else rc = ttb_initial_state(m, p, w, 0.0, x, &err);
-  }
+  if (x0) memcpy(x, x0, sizeof(double) * m->nx);
+  else rc = ttb_initial_state(m, p, w, 0.0, x, &err);
   r.m = m;
   r.p = p;
   r.w = w;
@@ -75,9 +73,23 @@ int simulate(const ttb_model *m, const double *p, const double *x0, double t_end
   r.h = h;
   if (rc == TTB_OK) rc = ttb_integrate(m, p, w, 0.0, x, t_end, o, record, &r, NULL, &err);
   if (rc != TTB_OK) fprintf(stderr, "simulate %s: %s\n", m->name, err.msg);
-  free(w);
   free(x);
   free(y);
+  return rc;
+}
+
+int simulate(const ttb_model *m, const double *p, const double *x0, double t_end,
+             const ttb_integrate_opts *o, int out, history *h) {
+  ttb_error err;
+  double *w = ttb_work_new(m, p, NULL, &err);
+  int rc;
+  if (!w) {
+    fprintf(stderr, "simulate %s: %s\n", m->name, err.msg);
+    memset(h, 0, sizeof *h);
+    return err.status;
+  }
+  rc = simulate_with(m, p, w, x0, t_end, o, out, h);
+  free(w);
   return rc;
 }
 

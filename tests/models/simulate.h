@@ -23,6 +23,9 @@ int param_index(const ttb_model *m, const char *name);
    Returns a ttb_status; prints the error. h is freed with history_free. */
 int simulate(const ttb_model *m, const double *p, const double *x0, double t_end,
              const ttb_integrate_opts *o, int out, history *h);
+/* The same with the work array w given (ttb_work_new: inputs bound). */
+int simulate_with(const ttb_model *m, const double *p, const double *w, const double *x0,
+                  double t_end, const ttb_integrate_opts *o, int out, history *h);
 void history_free(history *h);
 
 double history_max_abs(const history *h);

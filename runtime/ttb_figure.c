@@ -1,0 +1,93 @@
+/* ttb_figure.c: multi-panel figures. */
+#include "ttb_figure.h"
+
+#include <stdio.h>
+
+#include "ttb_gnuplot.h"
+
+#define PANEL_WIDTH 560  /* pixels */
+#define PANEL_HEIGHT 400
+#define TITLE_HEIGHT 40
+
+typedef struct figure {
+  const ttb_panel *panels;
+  int npanels, columns, rows;
+  const char *title;
+} figure;
+
+/* `set <what> 'text'`, or `unset <what>` for NULL text. */
+static void set_text(FILE *gp, const char *what, const char *text) {
+  if (!text) {
+    fprintf(gp, "unset %s\n", what);
+    return;
+  }
+  fprintf(gp, "set %s ", what);
+  ttb_gnuplot_string(gp, text);
+  fputc('\n', gp);
+}
+
+/* Curve c of panel p as the datablock $d<p>_<c>. */
+static void write_curve(FILE *gp, int p, int c, const ttb_curve *cv) {
+  long s = cv->stride > 0 ? cv->stride : 1, i;
+  fprintf(gp, "$d%d_%d << EOD\n", p, c);
+  for (i = 0; i < cv->n; i++) fprintf(gp, "%.10g %.10g\n", cv->x[i * s], cv->y[i * s]);
+  fputs("EOD\n", gp);
+}
+
+static void write_script(FILE *gp, const void *ctx) {
+  const figure *f = ctx;
+  int p, c;
+  for (p = 0; p < f->npanels; p++)
+    for (c = 0; c < f->panels[p].ncurves; c++) write_curve(gp, p, c, &f->panels[p].curves[c]);
+  fprintf(gp, "set multiplot layout %d,%d", f->rows, f->columns);
+  if (f->title) {
+    fputs(" title ", gp);
+    ttb_gnuplot_string(gp, f->title);
+    fputs(" font ',12'", gp);
+  }
+  fputs("\nset grid\nset autoscale xfix\nset key below horizontal samplen 3\n", gp);
+  for (p = 0; p < f->npanels; p++) {
+    const ttb_panel *pn = &f->panels[p];
+    set_text(gp, "title", pn->title);
+    set_text(gp, "xlabel", pn->xlabel);
+    set_text(gp, "ylabel", pn->ylabel);
+    fputs("plot", gp);
+    for (c = 0; c < pn->ncurves; c++) {
+      fprintf(gp, "%s $d%d_%d using 1:2 with lines lw 1.5 dt %d ", c ? "," : "", p, c,
+              c % 5 + 1);
+      if (pn->curves[c].label) {
+        fputs("title ", gp);
+        ttb_gnuplot_string(gp, pn->curves[c].label);
+      } else {
+        fputs("notitle", gp);
+      }
+    }
+    fputc('\n', gp);
+  }
+  fputs("unset multiplot\n", gp);
+}
+
+int ttb_figure(const char *path, const ttb_panel *panels, int npanels, int columns,
+               const char *title, ttb_error *err) {
+  figure f;
+  int p, c;
+  if (npanels < 1 || columns < 1)
+    return ttb_fail(err, TTB_EINVAL, "figure %s: %d panels in %d columns", path, npanels,
+                    columns);
+  for (p = 0; p < npanels; p++) {
+    if (panels[p].ncurves < 1)
+      return ttb_fail(err, TTB_EINVAL, "figure %s: panel %d has no curves", path, p + 1);
+    for (c = 0; c < panels[p].ncurves; c++)
+      if (panels[p].curves[c].n < 1)
+        return ttb_fail(err, TTB_EINVAL, "figure %s: panel %d, curve %d has no points", path,
+                        p + 1, c + 1);
+  }
+  f.panels = panels;
+  f.npanels = npanels;
+  f.columns = columns < npanels ? columns : npanels;
+  f.rows = (npanels + f.columns - 1) / f.columns;
+  f.title = title;
+  return ttb_gnuplot_png(path, PANEL_WIDTH * f.columns,
+                         PANEL_HEIGHT * f.rows + (title ? TITLE_HEIGHT : 0), 10, write_script,
+                         &f, err);
+}

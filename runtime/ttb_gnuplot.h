@@ -1,0 +1,29 @@
+/*
+ * ttb_gnuplot.h: running gnuplot (pngcairo) to write one PNG atomically;
+ * shared by the plot and figure writers, not part of the public API.
+ *
+ * The gnuplot program is $TTB_GNUPLOT, else `gnuplot` on the PATH.
+ */
+#ifndef TTB_GNUPLOT_H
+#define TTB_GNUPLOT_H
+
+#include <stdio.h>
+
+#include "ttb_status.h"
+
+/* Writes the commands that draw the picture to gp (terminal and output are set). */
+typedef void (*ttb_gnuplot_script_fn)(FILE *gp, const void *ctx);
+
+/*
+ * Writes path as a width x height PNG (sans font of font_pt points, text taken
+ * literally: no enhanced-text markup) drawn by script(gp, ctx), atomically.
+ * TTB_ENOGNUPLOT (nothing written) when gnuplot is not installed, so callers
+ * can warn and go on; TTB_EPLOT when it fails or writes nothing.
+ */
+int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
+                    ttb_gnuplot_script_fn script, const void *ctx, ttb_error *err);
+
+/* s as a gnuplot single-quoted string ('' stands for '). */
+void ttb_gnuplot_string(FILE *gp, const char *s);
+
+#endif
