@@ -17,7 +17,7 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 
 # Models shipped with the project: models/<name>.lua, emitted into generated/.
-set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain profile_follower)
+set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain profile_follower ttbi ttbi_rigid)
 
 enable_testing()
 add_subdirectory(generator)

@@ -142,6 +142,21 @@ function ttbi.assemble(p, make_contact)
     output("daf_signed_" .. name, w / (F * p.L ^ 3 / (48 * p.E_b * side.I_b)), "1")
   end
   output("x1_over_L", p.v * t / p.L, "1")
+
+  -- Table 5 (paper eqs. 7-9): bare bridge beam frequencies with the field,
+  --   omega_j^2 = [E_b I_b (j pi/L)^4 + kappa_m (j pi/L)^2] / mu_b,
+  -- and critical speeds v_cr,j = d f_j (i = 1), d = 2 l_b + 2 l_w.
+  local kappa = magnetic.kappa { H_m = p.H_m, E = p.E_b, h = p.h_mag, nu = p.nu_b, L = p.L }
+  local d = 2 * p.l_b + 2 * p.l_w
+  for _, s in ipairs { 1, -1 } do
+    local S = s == 1 and "R" or "L"
+    for j = 1, 4 do
+      local k = j * pi / p.L
+      local f = sqrt((p.E_b * sides[s].I_b * k ^ 4 + kappa * k ^ 2) / p.mu_b) / (2 * pi)
+      report("f_" .. S .. j, f, "Hz")
+      report("vcr_" .. S .. j, d * f, "m/s")
+    end
+  end
   return { sides = sides, train = train, contact = contact }
 end
 
