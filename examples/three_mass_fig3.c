@@ -56,7 +56,7 @@
 #include "ttb_fs.h"
 #include "ttb_integrate.h"
 #include "ttb_params.h"
-#include "ttb_record.h"
+#include "ttb_recorder.h"
 #include "ttb_static.h"
 #include "ttb_summary.h"
 
@@ -73,42 +73,19 @@ static const char *const fig_quantity[NOUT] = {"vertical displacement", "vertica
 /* The model with its parameters, work array and initial state. */
 typedef struct problem {
   const ttb_model *m;
-  double *p, *w, *x0, *y, t_end;
+  double *p, *w, *x0, t_end;
   int cols[NOUT]; /* output indices of fig_outputs */
 } problem;
-
-/* The output callback: the NOUT outputs of Fig. 3, relative ones minus their value at t = 0. */
-typedef struct recorder {
-  const problem *pb;
-  double y0[NOUT];
-  ttb_record rec;
-} recorder;
-
-static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
-  recorder *r = ctx;
-  const problem *pb = r->pb;
-  double y[NOUT];
-  int k, rc = pb->m->outputs(t, x, xdot, pb->p, pb->w, pb->y);
-  if (rc)
-    return ttb_fail(err, TTB_EMODEL, "model %s: outputs failed with code %d at t = %g s",
-                    pb->m->name, rc, t);
-  for (k = 0; k < NOUT; k++) y[k] = pb->y[pb->cols[k]];
-  if (r->rec.nrow == 0) memcpy(r->y0, y, sizeof y);
-  for (k = 0; k < NOUT; k++)
-    if (pb->m->output_relative[pb->cols[k]]) y[k] -= r->y0[k];
-  return ttb_record_append(&r->rec, t, y, err);
-}
 
 /* Parameters (the defaults are the paper's), work array, static equilibrium, end time. */
 static int problem_init(problem *pb, const ttb_model *m, ttb_error *err) {
   int k, rc;
   memset(pb, 0, sizeof *pb);
   pb->m = m;
-  pb->p = calloc((size_t)(m->np + m->nwork + m->nx + m->ny) + 1, sizeof(double));
+  pb->p = calloc((size_t)(m->np + m->nwork + m->nx) + 1, sizeof(double));
   if (!pb->p) return ttb_fail(err, TTB_ENOMEM, "out of memory");
   pb->w = pb->p + m->np;
   pb->x0 = pb->w + m->nwork;
-  pb->y = pb->x0 + m->nx;
   for (k = 0; k < NOUT; k++) {
     for (pb->cols[k] = m->ny - 1; pb->cols[k] >= 0; pb->cols[k]--)
       if (strcmp(m->output_names[pb->cols[k]], fig_outputs[k]) == 0) break;
@@ -131,7 +108,7 @@ static double now(void) {
 
 /* One run with RK4 at step dt (dt = 0: Dormand-Prince at RTOL_CHECK) into r->rec,
    reporting every DT_PAPER; *wall = its wall-clock time [s]. */
-static int run(const problem *pb, double dt, recorder *r, double *wall, ttb_error *err) {
+static int run(const problem *pb, double dt, ttb_recorder *r, double *wall, ttb_error *err) {
   ttb_integrate_opts o;
   double t0;
   int rc;
@@ -145,12 +122,12 @@ static int run(const problem *pb, double dt, recorder *r, double *wall, ttb_erro
     o.atol = 1e-14;
     o.out_dt = DT_PAPER;
   }
-  r->pb = pb;
-  if ((rc = ttb_record_init(&r->rec, NOUT, fig_outputs, pb->m->output_units,
-                            (long)(pb->t_end / DT_PAPER) + 2, err)))
+  if ((rc = ttb_recorder_init(r, pb->m, pb->p, pb->w, pb->cols, NOUT,
+                              (long)(pb->t_end / DT_PAPER) + 2, err)))
     return rc;
   t0 = now();
-  rc = ttb_integrate(pb->m, pb->p, pb->w, 0.0, pb->x0, pb->t_end, &o, record, r, NULL, err);
+  rc = ttb_integrate(pb->m, pb->p, pb->w, 0.0, pb->x0, pb->t_end, &o, ttb_recorder_output, r,
+                     NULL, err);
   *wall = now() - t0;
   return rc;
 }
@@ -242,7 +219,7 @@ int main(int argc, char **argv) {
   static const char *const steps[2] = {"dt0.01", "dt1e-4"};
   char names[2 * NOUT][48], path[4096];
   const char *name_ptr[2 * NOUT], *unit_ptr[2 * NOUT];
-  recorder paper, fine, half, dopri;
+  ttb_recorder paper, fine, half, dopri;
   ttb_record both;
   problem pb;
   ttb_error err;
@@ -284,10 +261,10 @@ int main(int argc, char **argv) {
   print_table(&both, d_half, d_dopri, wall);
 done:
   if (rc) fprintf(stderr, "three_mass_fig3: %s\n", err.msg);
-  ttb_record_free(&paper.rec);
-  ttb_record_free(&fine.rec);
-  ttb_record_free(&half.rec);
-  ttb_record_free(&dopri.rec);
+  ttb_recorder_free(&paper);
+  ttb_recorder_free(&fine);
+  ttb_recorder_free(&half);
+  ttb_recorder_free(&dopri);
   ttb_record_free(&both);
   free(pb.p);
   return rc ? 1 : 0;

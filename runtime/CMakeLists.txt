@@ -6,7 +6,7 @@ get_filename_component(TTB_ROOT "${CMAKE_CURRENT_SOURCE_DIR}" DIRECTORY)
 add_library(libttb STATIC
   ttb_status.c ttb_names.c
   ttb_integrate.c ttb_rk4.c ttb_dopri5.c
-  ttb_lu.c ttb_static.c ttb_params.c ttb_spline.c ttb_work.c ttb_modes.c
+  ttb_lu.c ttb_static.c ttb_params.c ttb_spline.c ttb_work.c ttb_modes.c ttb_recorder.c
   ttb_fs.c ttb_record.c ttb_csv.c ttb_summary.c
   ttb_gnuplot.c ttb_plot.c ttb_figure.c
   ttb_registry.c ttb_run.c)

@@ -11,7 +11,7 @@
 #include "ttb_names.h"
 #include "ttb_params.h"
 #include "ttb_plot.h"
-#include "ttb_record.h"
+#include "ttb_recorder.h"
 #include "ttb_static.h"
 #include "ttb_summary.h"
 
@@ -22,27 +22,6 @@ void ttb_run_defaults(ttb_run_opts *o) {
   ttb_integrate_defaults(&o->integ);
   o->out_dir = "out";
   o->log = stdout;
-}
-
-/* The output callback: y = outputs(t, x, xdot), relative ones minus y(t0). */
-typedef struct recorder {
-  const ttb_model *m;
-  const double *p, *w;
-  double *y, *y0;
-  ttb_record rec;
-} recorder;
-
-static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
-  recorder *r = ctx;
-  const ttb_model *m = r->m;
-  int i, rc = m->outputs(t, x, xdot, r->p, r->w, r->y);
-  if (rc)
-    return ttb_fail(err, TTB_EMODEL, "model %s: outputs failed with code %d at t = %.10g s",
-                    m->name, rc, t);
-  if (r->rec.nrow == 0) memcpy(r->y0, r->y, sizeof(double) * (size_t)m->ny);
-  for (i = 0; i < m->ny; i++)
-    if (m->output_relative[i]) r->y[i] -= r->y0[i];
-  return ttb_record_append(&r->rec, t, r->y, err);
 }
 
 /* cols[0..*n) = the outputs named in the comma-separated list. */
@@ -137,7 +116,7 @@ done:
 }
 
 int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
-  recorder r;
+  ttb_recorder r;
   ttb_integrate_opts io;
   ttb_integrate_stats stats;
   double *p, *w, *x0, t_end;
@@ -146,7 +125,7 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
 
   if (m->ny == 0) return ttb_fail(err, TTB_EINVAL, "model %s has no outputs", m->name);
   memset(&r, 0, sizeof r);
-  p = malloc(sizeof(double) * (size_t)(m->np + m->nwork + m->nx + 2 * m->ny));
+  p = malloc(sizeof(double) * (size_t)(m->np + m->nwork + m->nx));
   cols = malloc(sizeof(int) * (size_t)m->ny);
   if (!p || !cols) {
     free(p);
@@ -155,8 +134,6 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
   }
   w = p + m->np;
   x0 = w + m->nwork;
-  r.y = x0 + m->nx;
-  r.y0 = r.y + m->ny;
 
   ttb_params_defaults(m, p);
   for (i = 0; i < o->nsets; i++)
@@ -168,24 +145,21 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
   }
   if ((rc = prepare(m, o, p, w, &t_end, x0, &io, err))) goto done;
 
-  r.m = m;
-  r.p = p;
-  r.w = w;
-  rc = ttb_record_init(&r.rec, m->ny, m->output_names, m->output_units,
-                       io.out_dt > 0.0 ? (long)(t_end / io.out_dt) + 2 : DEFAULT_OUTPUTS + 2, err);
+  rc = ttb_recorder_init(&r, m, p, w, NULL, 0,
+                         io.out_dt > 0.0 ? (long)(t_end / io.out_dt) + 2 : DEFAULT_OUTPUTS + 2, err);
   if (rc) goto done;
   if (o->log)
     fprintf(o->log, "%s: %s from t = 0 to %g s, %s\n", m->name, ttb_stepper_name(io.method),
             t_end, o->from_rest ? "from rest" : "from static equilibrium");
   c0 = clock();
-  rc = ttb_integrate(m, p, w, 0.0, x0, t_end, &io, record, &r, &stats, err);
+  rc = ttb_integrate(m, p, w, 0.0, x0, t_end, &io, ttb_recorder_output, &r, &stats, err);
   if (rc) goto done;
   if (o->log)
     fprintf(o->log, "%ld steps, %ld rejected, %ld rhs calls, %.3g s CPU\n", stats.steps,
             stats.rejected, stats.nrhs, (double)(clock() - c0) / CLOCKS_PER_SEC);
   rc = write_results(m, o, &r.rec, cols, ncols, err);
 done:
-  ttb_record_free(&r.rec);
+  ttb_recorder_free(&r);
   free(p);
   free(cols);
   return rc;

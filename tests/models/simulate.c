@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ttb_recorder.h"
 #include "ttb_static.h"
 #include "ttb_work.h"
 
@@ -23,58 +24,30 @@ int param_index(const ttb_model *m, const char *name) {
   exit(2);
 }
 
-typedef struct recorder {
-  const ttb_model *m;
-  const double *p, *w;
-  int out;
-  double *y, y0;
-  int started;
-  history *h;
-} recorder;
-
-static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
-  recorder *r = ctx;
-  history *h = r->h;
-  double v;
-  (void)err;
-  r->m->outputs(t, x, xdot, r->p, r->w, r->y);
-  v = r->y[r->out];
-  if (!r->started) {
-    r->y0 = r->m->output_relative[r->out] ? v : 0.0;
-    r->started = 1;
-  }
-  if (h->n == h->cap) {
-    h->cap = h->cap ? 2 * h->cap : 1024;
-    h->t = realloc(h->t, sizeof(double) * h->cap);
-    h->y = realloc(h->y, sizeof(double) * h->cap);
-  }
-  h->t[h->n] = t;
-  h->y[h->n] = v - r->y0;
-  h->n++;
-  return 0;
-}
-
 int simulate_with(const ttb_model *m, const double *p, const double *w, const double *x0,
                   double t_end, const ttb_integrate_opts *o, int out, history *h) {
   double *x = calloc(m->nx, sizeof(double));
-  double *y = calloc(m->ny, sizeof(double));
-  recorder r;
+  ttb_recorder r;
   ttb_error err = {0, ""};
+  long i;
   int rc = TTB_OK;
   memset(h, 0, sizeof *h);
   if (x0) memcpy(x, x0, sizeof(double) * m->nx);
   else rc = ttb_initial_state(m, p, w, 0.0, x, &err);
-  r.m = m;
-  r.p = p;
-  r.w = w;
-  r.out = out;
-  r.y = y;
-  r.started = 0;
-  r.h = h;
-  if (rc == TTB_OK) rc = ttb_integrate(m, p, w, 0.0, x, t_end, o, record, &r, NULL, &err);
+  if (rc == TTB_OK) rc = ttb_recorder_init(&r, m, p, w, &out, 1, 1024, &err);
+  if (rc == TTB_OK) {
+    rc = ttb_integrate(m, p, w, 0.0, x, t_end, o, ttb_recorder_output, &r, NULL, &err);
+    h->n = h->cap = (int)r.rec.nrow;
+    h->t = malloc(sizeof(double) * (size_t)(h->n + 1));
+    h->y = malloc(sizeof(double) * (size_t)(h->n + 1));
+    for (i = 0; i < r.rec.nrow; ++i) {
+      h->t[i] = TTB_RECORD_AT(&r.rec, i, -1);
+      h->y[i] = TTB_RECORD_AT(&r.rec, i, 0);
+    }
+    ttb_recorder_free(&r);
+  }
   if (rc != TTB_OK) fprintf(stderr, "simulate %s: %s\n", m->name, err.msg);
   free(x);
-  free(y);
   return rc;
 }
 
