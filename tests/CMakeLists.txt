@@ -39,3 +39,23 @@ add_test(NAME bad_model_missing_file
   COMMAND ${expect_failure} "^ttbgen: no_such_model.lua: cannot open the model file"
   $<TARGET_FILE:ttbgen> no_such_model.lua --out ${CMAKE_CURRENT_BINARY_DIR} WORKING_DIRECTORY ${bad})
 add_subdirectory(models)
+
+# The ttb command end to end with the real generator and shipped models.
+set(ttb_cache ${CMAKE_CURRENT_BINARY_DIR}/cli_cache)
+add_test(NAME cli_user_model_file
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
+          $<TARGET_FILE:ttb> run ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+set_tests_properties(cli_user_model_file PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*variant.csv")
+add_test(NAME cli_blowup
+  COMMAND ${expect_failure} "solution diverged at step [0-9]+, t = .*: state component beam_q[0-9].*try a smaller step, e.g. --dt"
+  $<TARGET_FILE:ttb> run three_mass --method rk4 --dt 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_test(NAME cli_negative_mass_override
+  COMMAND ${expect_failure} "mass matrix not positive definite at coordinate yv"
+  $<TARGET_FILE:ttb> run three_mass --set Mv=-5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_test(NAME cli_unknown_parameter
+  COMMAND ${expect_failure} "has no parameter 'Mvv'; did you mean 'Mv'"
+  $<TARGET_FILE:ttb> run three_mass --set Mvv=5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_test(NAME cli_model_file_error
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
+          ${expect_failure} "^ttbgen: .*unknown_name.lua:5: unknown name 'sinn'"
+          $<TARGET_FILE:ttb> run ${bad}/unknown_name.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
