@@ -22,7 +22,7 @@ static void moving_force_solve(const double *w, const double *ctx, double *b) {
 }
 
 int moving_force_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   const double t0 = p[1] * p[1];
   w[2] = (97.40909103400244 * p[0]) / (t0 * t0);
   const double t1 = 1.0 / sqrt(p[1]);
@@ -40,7 +40,7 @@ int moving_force_precompute(const double *p, double *w) {
 }
 
 int moving_force_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[1];
   f[0] = -(w[2] * x[0] + x[1] * p[3] + ((p[5] * t) >= 0.0 && (p[5] * t) <= p[1] ? 1.0 : 0.0) * w[3] * sin((w[4] * t)));
   moving_force_solve(w, 0, f);
@@ -56,7 +56,7 @@ int moving_force_rhs(double t, const double *x, const double *p, const double *w
 
 int moving_force_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[1];
   f[0] = -(w[2] * x[0] + x[1] * p[3] + ((p[5] * t) >= 0.0 && (p[5] * t) <= p[1] ? 1.0 : 0.0) * w[3] * sin((w[4] * t)));
   moving_force_solve(w, 0, f);
@@ -88,8 +88,7 @@ int moving_force_jac_x(double t, const double *x, const double *p, const double 
 
 int moving_force_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = w[5] * x[0];
   y[1] = w[5] * xdot[1 + 0];
   y[2] = -(x[0] * w[6]);
@@ -97,7 +96,7 @@ int moving_force_outputs(double t, const double *x, const double *xdot, const do
 }
 
 int moving_force_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 1);
   M[0] = p[4];
   return 0;
@@ -105,7 +104,7 @@ int moving_force_mass(double t, const double *q, const double *p, const double *
 
 int moving_force_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[1], Kl[1];
   gl[0] = w[2] * q[0] + ((p[5] * t) >= 0.0 && (p[5] * t) <= p[1] ? 1.0 : 0.0) * w[3] * sin((w[4] * t));
   Kl[0] = w[2];
@@ -115,7 +114,7 @@ int moving_force_static_residual(double t, const double *q, const double *p, con
 }
 
 int moving_force_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = p[1] / p[5];
   return 0;
 }

@@ -33,7 +33,7 @@ static void pendulum_cart_solve(const double *w, const double *ctx, double *b) {
 }
 
 int pendulum_cart_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   w[0] = p[4] * p[3];
   w[1] = p[4] * p[2] * p[3];
   w[2] = p[4] + p[5];
@@ -46,7 +46,7 @@ int pendulum_cart_precompute(const double *p, double *w) {
 }
 
 int pendulum_cart_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[2];
   double ctx[5];
   double m[3];
@@ -74,7 +74,7 @@ int pendulum_cart_rhs(double t, const double *x, const double *p, const double *
 
 int pendulum_cart_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[2];
   double ctx[5];
   double m[3];
@@ -121,8 +121,7 @@ int pendulum_cart_jac_x(double t, const double *x, const double *p, const double
 
 int pendulum_cart_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[0];
   y[1] = x[1];
   const double t0 = cos(x[1]);
@@ -133,7 +132,7 @@ int pendulum_cart_outputs(double t, const double *x, const double *xdot, const d
 }
 
 int pendulum_cart_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 4);
   M[0] = w[2];
   const double t0 = cos(q[1]);
@@ -147,7 +146,7 @@ int pendulum_cart_mass(double t, const double *q, const double *p, const double 
 
 int pendulum_cart_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[2], Kl[1];
   gl[0] = w[7];
   gl[1] = sin(q[1]) * w[1];
@@ -158,7 +157,7 @@ int pendulum_cart_static_residual(double t, const double *q, const double *p, co
 }
 
 int pendulum_cart_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = 5.0;
   return 0;
 }

@@ -28,7 +28,7 @@ static void profile_follower_solve(const double *w, const double *ctx, double *b
 }
 
 int profile_follower_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   double m0[1];
   m0[0] = p[2];
   w[0] = m0[0];
@@ -38,7 +38,7 @@ int profile_follower_precompute(const double *p, double *w) {
 }
 
 int profile_follower_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[1];
   const double t0 = t * p[3];
   f[0] = -((-(input_value(w, 0, 1, t0) * p[3]) + x[1]) * p[0] + -((-x[0] + input_value(w, 0, 0, t0)) * p[1]));
@@ -55,7 +55,7 @@ int profile_follower_rhs(double t, const double *x, const double *p, const doubl
 
 int profile_follower_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[1];
   const double t0 = t * p[3];
   f[0] = -((-(input_value(w, 0, 1, t0) * p[3]) + x[1]) * p[0] + -((-x[0] + input_value(w, 0, 0, t0)) * p[1]));
@@ -88,8 +88,7 @@ int profile_follower_jac_x(double t, const double *x, const double *p, const dou
 
 int profile_follower_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[0];
   y[1] = xdot[1 + 0];
   y[2] = -((-x[0] + input_value(w, 0, 0, (t * p[3]))) * p[1]);
@@ -97,7 +96,7 @@ int profile_follower_outputs(double t, const double *x, const double *xdot, cons
 }
 
 int profile_follower_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 1);
   M[0] = p[2];
   return 0;
@@ -105,7 +104,7 @@ int profile_follower_mass(double t, const double *q, const double *p, const doub
 
 int profile_follower_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[1], Kl[1];
   gl[0] = -((-q[0] + input_value(w, 0, 0, (t * p[3]))) * p[1]);
   Kl[0] = p[1];
@@ -115,7 +114,7 @@ int profile_follower_static_residual(double t, const double *q, const double *p,
 }
 
 int profile_follower_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = 10.0;
   return 0;
 }

@@ -63,7 +63,7 @@ static void three_mass_solve(const double *w, const double *ctx, double *b) {
 }
 
 int three_mass_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   w[10] = 0.5 * p[9];
   const double t0 = 1.0 / sqrt(p[3]);
   w[11] = 2.8284271247461903 * t0;
@@ -159,7 +159,7 @@ int three_mass_precompute(const double *p, double *w) {
 }
 
 int three_mass_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[5];
   double ctx[25];
   double v[10] = {0.0};
@@ -231,7 +231,7 @@ int three_mass_rhs(double t, const double *x, const double *p, const double *w, 
 
 int three_mass_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[5];
   double ctx[25];
   double v[10] = {0.0};
@@ -402,7 +402,7 @@ int three_mass_jac_x(double t, const double *x, const double *p, const double *w
 }
 
 int three_mass_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)jac;
   double f[5];
   double ctx[25];
   double v[10] = {0.0};
@@ -480,8 +480,7 @@ int three_mass_jac_p(double t, const double *x, const double *p, const double *w
 
 int three_mass_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[0];
   y[1] = x[5];
   y[2] = xdot[5 + 0];
@@ -506,7 +505,7 @@ int three_mass_outputs(double t, const double *x, const double *xdot, const doub
 }
 
 int three_mass_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 25);
   M[0] = p[4];
   M[6] = p[2];
@@ -543,7 +542,7 @@ int three_mass_mass(double t, const double *q, const double *p, const double *w,
 
 int three_mass_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[5], Kl[23];
   const double t0 = p[11] * t;
   const double t1 = p[7] + -t0;
@@ -608,7 +607,7 @@ int three_mass_static_residual(double t, const double *q, const double *p, const
 }
 
 int three_mass_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = (p[7] + p[3]) / p[11];
   return 0;
 }

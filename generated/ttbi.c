@@ -77,7 +77,7 @@ static void ttbi_solve(const double *w, const double *ctx, double *b) {
 }
 
 int ttbi_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   const double t0 = 1.0 / sqrt(p[11]);
   w[112] = 1.4142135623730951 * t0;
   const double t1 = p[36] * 2.0;
@@ -519,7 +519,7 @@ int ttbi_precompute(const double *p, double *w) {
 }
 
 int ttbi_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[56];
   const double t0 = t * p[47];
   const double t1 = t0 + w[113];
@@ -876,7 +876,7 @@ int ttbi_rhs(double t, const double *x, const double *p, const double *w, double
 
 int ttbi_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[56];
   const double t0 = t * p[47];
   const double t1 = t0 + w[113];
@@ -1804,7 +1804,7 @@ int ttbi_jac_x(double t, const double *x, const double *p, const double *w, doub
 }
 
 int ttbi_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)jac;
   double f[56];
   const double t0 = t * p[47];
   const double t1 = t0 + w[113];
@@ -2197,8 +2197,7 @@ int ttbi_jac_p(double t, const double *x, const double *p, const double *w, doub
 
 int ttbi_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[32];
   y[1] = x[88];
   y[2] = xdot[56 + 32];
@@ -2282,7 +2281,7 @@ int ttbi_outputs(double t, const double *x, const double *xdot, const double *p,
 }
 
 int ttbi_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 3136);
   M[0] = p[45];
   M[57] = p[45];
@@ -2345,7 +2344,7 @@ int ttbi_mass(double t, const double *q, const double *p, const double *w, doubl
 
 int ttbi_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[56], Kl[326];
   const double t0 = t * p[47];
   const double t1 = t0 + w[113];
@@ -2975,7 +2974,7 @@ int ttbi_static_residual(double t, const double *q, const double *p, const doubl
 }
 
 int ttbi_reports(const double *p, double *r) {
-  (void)p;
+  (void)p; (void)r;
   const double t0 = p[11] * p[11];
   const double t1 = t0 * t0;
   const double t2 = (p[2] * (p[26] * (p[26] * p[26])) * 9.869604401089358 * p[0]) / (t1 * (1.0 + -(p[46] * p[46])));
@@ -3008,7 +3007,7 @@ int ttbi_reports(const double *p, double *r) {
 }
 
 int ttbi_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = (p[11] * 2.0) / p[47];
   return 0;
 }

@@ -211,7 +211,7 @@ static void ttbi_rigid_solve(const double *w, const double *ctx, double *b) {
 }
 
 int ttbi_rigid_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   w[96] = p[20] * 0.25;
   const double t0 = p[36] * 2.0;
   w[262] = t0;
@@ -673,7 +673,7 @@ int ttbi_rigid_precompute(const double *p, double *w) {
 }
 
 int ttbi_rigid_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[48];
   double ctx[812];
   double v[384] = {0.0};
@@ -1414,7 +1414,7 @@ int ttbi_rigid_rhs(double t, const double *x, const double *p, const double *w, 
 
 int ttbi_rigid_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[48];
   double ctx[812];
   double v[384] = {0.0};
@@ -3556,7 +3556,7 @@ int ttbi_rigid_jac_x(double t, const double *x, const double *p, const double *w
 }
 
 int ttbi_rigid_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)jac;
   double f[48];
   double ctx[812];
   double v[384] = {0.0};
@@ -4331,8 +4331,7 @@ int ttbi_rigid_jac_p(double t, const double *x, const double *p, const double *w
 
 int ttbi_rigid_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[32];
   y[1] = x[80];
   y[2] = xdot[48 + 32];
@@ -4752,7 +4751,7 @@ int ttbi_rigid_outputs(double t, const double *x, const double *xdot, const doub
 }
 
 int ttbi_rigid_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 2304);
   const double t0 = t * p[47];
   const double t1 = t0 + w[109];
@@ -5015,7 +5014,7 @@ int ttbi_rigid_mass(double t, const double *q, const double *p, const double *w,
 
 int ttbi_rigid_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[48], Kl[294];
   const double t0 = 2.0 * q[36];
   const double t1 = w[122] * t;
@@ -5679,7 +5678,7 @@ int ttbi_rigid_static_residual(double t, const double *q, const double *p, const
 }
 
 int ttbi_rigid_reports(const double *p, double *r) {
-  (void)p;
+  (void)p; (void)r;
   const double t0 = p[11] * p[11];
   const double t1 = t0 * t0;
   const double t2 = (p[2] * (p[26] * (p[26] * p[26])) * 9.869604401089358 * p[0]) / (t1 * (1.0 + -(p[46] * p[46])));
@@ -5712,7 +5711,7 @@ int ttbi_rigid_reports(const double *p, double *r) {
 }
 
 int ttbi_rigid_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = (p[11] * 2.0) / p[47];
   return 0;
 }

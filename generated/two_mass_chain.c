@@ -23,7 +23,7 @@ static void two_mass_chain_solve(const double *w, const double *ctx, double *b) 
 }
 
 int two_mass_chain_precompute(const double *p, double *w) {
-  (void)p;
+  (void)p; (void)w;
   w[4] = p[7] * p[4];
   w[5] = p[4] * p[8];
   w[6] = p[5] + p[6];
@@ -43,7 +43,7 @@ int two_mass_chain_precompute(const double *p, double *w) {
 }
 
 int two_mass_chain_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot;
   double f[2];
   const double t0 = (-x[1] + x[0]) * p[6];
   const double t1 = p[3] * (-x[3] + x[2]);
@@ -62,7 +62,7 @@ int two_mass_chain_rhs(double t, const double *x, const double *p, const double 
 
 int two_mass_chain_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,
     double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)xdot; (void)jac;
   double f[2];
   const double t0 = (-x[1] + x[0]) * p[6];
   const double t1 = p[3] * (-x[3] + x[2]);
@@ -102,7 +102,7 @@ int two_mass_chain_jac_x(double t, const double *x, const double *p, const doubl
 }
 
 int two_mass_chain_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {
-  (void)t; (void)x; (void)p; (void)w;
+  (void)t; (void)x; (void)p; (void)w; (void)jac;
   double f[2];
   const double t0 = (-x[1] + x[0]) * p[6];
   const double t1 = -x[3] + x[2];
@@ -127,8 +127,7 @@ int two_mass_chain_jac_p(double t, const double *x, const double *p, const doubl
 
 int two_mass_chain_outputs(double t, const double *x, const double *xdot, const double *p,
     const double *w, double *y) {
-  (void)t; (void)x; (void)p; (void)w;
-  (void)xdot;
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)y;
   y[0] = x[0];
   y[1] = x[1];
   y[2] = -((-x[1] + x[0]) * p[6]);
@@ -136,7 +135,7 @@ int two_mass_chain_outputs(double t, const double *x, const double *xdot, const 
 }
 
 int two_mass_chain_mass(double t, const double *q, const double *p, const double *w, double *M) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)M;
   memset(M, 0, sizeof(double) * 4);
   M[0] = p[7];
   M[3] = p[8];
@@ -145,7 +144,7 @@ int two_mass_chain_mass(double t, const double *q, const double *p, const double
 
 int two_mass_chain_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K) {
-  (void)t; (void)q; (void)p; (void)w;
+  (void)t; (void)q; (void)p; (void)w; (void)g; (void)K;
   double gl[2], Kl[4];
   const double t0 = (-q[1] + q[0]) * p[6];
   gl[0] = t0 + w[4] + p[5] * q[0];
@@ -160,7 +159,7 @@ int two_mass_chain_static_residual(double t, const double *q, const double *p, c
 }
 
 int two_mass_chain_duration(const double *p, double *t_end) {
-  (void)p;
+  (void)p; (void)t_end;
   *t_end = 10.0;
   return 0;
 }

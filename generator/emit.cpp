@@ -111,7 +111,22 @@ class Emitter {
         },
         hoist);
   }
-  void record(const std::string &name, const FunctionWriter &w) { ops_.push_back({name, w.operations()}); }
+  // "int <model>_<fn>(<params>) { body }", every parameter cast to void (some
+  // functions do not read all of theirs), the operation count recorded.
+  std::string define(const std::string &fn, const std::string &params, FunctionWriter &w) {
+    std::string casts, body = w.body();
+    size_t start = 0;
+    while (start < params.size()) {
+      size_t end = params.find(',', start);
+      if (end == std::string::npos) end = params.size();
+      std::string decl = params.substr(start, end - start);
+      size_t name = decl.find_last_of(" *");
+      casts += " (void)" + decl.substr(name + 1) + ";";
+      start = end + 1;
+    }
+    ops_.push_back({fn, w.operations()});
+    return "int " + name_ + "_" + fn + "(" + params + ") {\n " + casts + "\n" + body + "}\n\n";
+  }
 
   const Model &m_;
   const Equations &eq_;
@@ -316,12 +331,7 @@ std::string Emitter::fn_rhs() {
   mass_inputs(w);
   w.text("  {\n    int i;\n    for (i = 0; i < " + str(nq_) + "; ++i) {\n      xdot[i] = x[" +
          str(nq_) + " + i];\n      xdot[" + str(nq_) + " + i] = f[i];\n    }\n  }\n  return 0;\n");
-  std::string body_ = w.body();
-  record("rhs", w);
-  return "int " + name_ +
-         "_rhs(double t, const double *x, const double *p, const double *w, double *xdot) {\n"
-         "  (void)t; (void)x; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("rhs", "double t, const double *x, const double *p, const double *w, double *xdot", w);
 }
 
 // Columns of G = dR/dz over the given symbols z, as sparse (row, expr) lists.
@@ -381,13 +391,10 @@ std::string Emitter::fn_jac_x() {
   long ncols = 0;
   for (int cc = 0; cc < nx; ++cc) ncols += !G[cc].empty();
   w.text(body, ncols * solve_cost(m0_.get(), full_.get(), s_.get(), nq_, rank_));
-  std::string body_ = w.body();
-  record("jac_x", w);
-  return "int " + name_ +
-         "_jac_x(double t, const double *x, const double *p, const double *w, double *xdot,\n"
-         "    double *jac) {\n"
-         "  (void)t; (void)x; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("jac_x",
+                "double t, const double *x, const double *p, const double *w, double *xdot,\n"
+                "    double *jac",
+                w);
 }
 
 std::string Emitter::fn_jac_p() {
@@ -409,27 +416,18 @@ std::string Emitter::fn_jac_p() {
     ops += solve_cost(m0_.get(), full_.get(), s_.get(), nq_, rank_);
   }
   w.text("  return 0;\n", ops);
-  std::string body_ = w.body();
-  record("jac_p", w);
-  return "int " + name_ +
-         "_jac_p(double t, const double *x, const double *p, const double *w, double *jac) {\n"
-         "  (void)t; (void)x; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("jac_p", "double t, const double *x, const double *p, const double *w, double *jac", w);
 }
 
 std::string Emitter::fn_outputs() {
   FunctionWriter w = writer("xdot[" + str(nq_) + " + ");
-  w.text("  (void)xdot;\n");
   for (size_t i = 0; i < m_.outputs.size(); ++i)
     w.assign("y[" + str(i) + "]", dag_.from(m_.outputs[i].value));
   w.text("  return 0;\n");
-  std::string body_ = w.body();
-  record("outputs", w);
-  return "int " + name_ +
-         "_outputs(double t, const double *x, const double *xdot, const double *p,\n"
-         "    const double *w, double *y) {\n"
-         "  (void)t; (void)x; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("outputs",
+                "double t, const double *x, const double *xdot, const double *p,\n"
+                "    const double *w, double *y",
+                w);
 }
 
 std::string Emitter::fn_static() {
@@ -449,21 +447,17 @@ std::string Emitter::fn_static() {
     w.assign("Kl[" + str(k) + "]", dag_.from(eq_.K[entries[k].first][entries[k].second]));
   w.text("  if (g) memcpy(g, gl, sizeof gl);\n  if (K) memcpy(K, Kl, sizeof(double) * " +
          str(entries.size()) + ");\n  return 0;\n");
-  std::string body_ = w.body();
-  record("static_residual", w);
-  return "int " + name_ +
-         "_static_residual(double t, const double *q, const double *p, const double *w,\n"
-         "    double *g, double *K) {\n  (void)t; (void)q; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("static_residual",
+                "double t, const double *q, const double *p, const double *w,\n"
+                "    double *g, double *K",
+                w);
 }
 
 std::string Emitter::fn_duration() {
   FunctionWriter w = writer("?", "x", false);  // called without w
   w.assign("*t_end", dag_.from(m_.duration));
   w.text("  return 0;\n");
-  std::string body_ = w.body();
-  record("duration", w);
-  return "int " + name_ + "_duration(const double *p, double *t_end) {\n  (void)p;\n" + body_ + "}\n\n";
+  return define("duration", "const double *p, double *t_end", w);
 }
 
 std::string Emitter::fn_mass() {
@@ -473,12 +467,7 @@ std::string Emitter::fn_mass() {
     for (int i = 0; i < nq_; ++i)
       if (!eq_.M[i][j].is_zero()) w.assign("M[" + str(i + j * nq_) + "]", dag_.from(eq_.M[i][j]));
   w.text("  return 0;\n");
-  std::string body_ = w.body();
-  record("mass", w);
-  return "int " + name_ +
-         "_mass(double t, const double *q, const double *p, const double *w, double *M) {\n"
-         "  (void)t; (void)q; (void)p; (void)w;\n" +
-         body_ + "}\n\n";
+  return define("mass", "double t, const double *q, const double *p, const double *w, double *M", w);
 }
 
 std::string Emitter::fn_reports() {
@@ -486,9 +475,7 @@ std::string Emitter::fn_reports() {
   for (size_t i = 0; i < m_.reports.size(); ++i)
     w.assign("r[" + str(i) + "]", dag_.from(m_.reports[i].value));
   w.text("  return 0;\n");
-  std::string body_ = w.body();
-  record("reports", w);
-  return "int " + name_ + "_reports(const double *p, double *r) {\n  (void)p;\n" + body_ + "}\n\n";
+  return define("reports", "const double *p, double *r", w);
 }
 
 // Input k's table sits where w[input_base + k] says (bound by the runtime).
@@ -536,10 +523,7 @@ std::string Emitter::fn_precompute() {
            m0_->factor_operations());
   }
   w.text("  return 0;\n");
-  std::string body_ = w.body();
-  record("precompute", w);
-  return "int " + name_ + "_precompute(const double *p, double *w) {\n  (void)p;\n" + body_ +
-         "}\n\n";
+  return define("precompute", "const double *p, double *w", w);
 }
 
 
