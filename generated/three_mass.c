@@ -25,16 +25,16 @@ static void three_mass_m0_solve(const double *w, double *b) {
 static int three_mass_factor(const double *w, const double *v, double *ctx) {
   double *z = ctx + 10, *s = ctx + 20;
   double S[4];
-  int i, j, k;
   memcpy(ctx, v, sizeof(double) * 10);
-  memcpy(z, v, sizeof(double) * 10);
-  for (k = 0; k < 2; ++k) three_mass_m0_solve(w, z + k * 5);
-  for (j = 0; j < 2; ++j)
-    for (i = j; i < 2; ++i) {
-      double sum = i == j ? 1.0 : 0.0;
-      for (k = 0; k < 5; ++k) sum += v[k + i * 5] * z[k + j * 5];
-      S[i + j * 2] = sum;
-    }
+  z[2] = v[2] * w[7];
+  z[3] = v[3] * w[8];
+  z[4] = v[4] * w[9];
+  z[7] = v[7] * w[7];
+  z[8] = v[8] * w[8];
+  z[9] = v[9] * w[9];
+  S[0] = 1.0 + v[2] * z[2] + v[3] * z[3] + v[4] * z[4];
+  S[1] = 0.0 + v[7] * z[2] + v[8] * z[3] + v[9] * z[4];
+  S[3] = 1.0 + v[7] * z[7] + v[8] * z[8] + v[9] * z[9];
   s[1] = S[0];
   if (!(s[1] > 1e-12 * fabs(S[0]))) return 3;
   s[3] = 1.0 / s[1];
@@ -48,18 +48,19 @@ static int three_mass_factor(const double *w, const double *v, double *ctx) {
 static void three_mass_solve(const double *w, const double *ctx, double *b) {
   const double *v = ctx, *z = ctx + 10, *s = ctx + 20;
   double u[2];
-  int i, k;
   three_mass_m0_solve(w, b);
-  for (k = 0; k < 2; ++k) {
-    u[k] = 0.0;
-    for (i = 0; i < 5; ++i) u[k] += v[i + k * 5] * b[i];
-  }
+  u[0] = 0.0 + v[2] * b[2] + v[3] * b[3] + v[4] * b[4];
+  u[1] = 0.0 + v[7] * b[2] + v[8] * b[3] + v[9] * b[4];
   u[1] -= s[0] * u[0];
   u[0] *= s[3];
   u[1] *= s[4];
   u[0] -= s[0] * u[1];
-  for (k = 0; k < 2; ++k)
-    for (i = 0; i < 5; ++i) b[i] -= z[i + k * 5] * u[k];
+  b[2] -= z[2] * u[0];
+  b[3] -= z[3] * u[0];
+  b[4] -= z[4] * u[0];
+  b[2] -= z[7] * u[1];
+  b[3] -= z[8] * u[1];
+  b[4] -= z[9] * u[1];
 }
 
 int three_mass_precompute(const double *p, double *w) {

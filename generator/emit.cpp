@@ -80,6 +80,7 @@ class Emitter {
   std::string mass_inputs(FunctionWriter &w);
   std::string factor_call() const;
   std::vector<int> mass_rows_reached(const std::vector<int> &rows) const;
+  long solve_cost() const;
 
   // ---- functions ----
   std::string fn_rhs();
@@ -145,6 +146,7 @@ class Emitter {
   std::vector<std::pair<int, int>> mass_entries_;  // lower (i, j) of the per-evaluation M
   int nctx_ = 0;
   int input_base_ = 0;
+  long woodbury_factor_ops_ = 0, woodbury_solve_ops_ = 0;  // beyond M0's own solve
   std::string name_;
   std::string tables_;  // file-scope index tables used by the functions
   Sparse jac_pattern_, stiff_pattern_;
@@ -242,44 +244,68 @@ std::string Emitter::mass_helpers() {
                       [](int i) { return "b[" + str(i) + "]"; });
     c += "}\n\n";
   } else if (s_) {
-    // ctx = [V (nq x r), Z = M0^-1 V (nq x r), LDL^T of S = I + V^T Z]
+    // ctx = [V (nq x r), Z = M0^-1 V (nq x r), LDL^T of S = I + V^T Z], every
+    // product over the structural non-zeros only: a moving point's column of V
+    // touches the modes of the beams under it, not the whole model.
     std::string zoff = str(nq_ * rank_), soff = str(2 * nq_ * rank_);
-    std::vector<int> first_row(rank_, 0);
+    std::vector<std::vector<int>> nzv(rank_), nzz(rank_);
     for (int k = 0; k < rank_; ++k)
-      for (int i = nq_ - 1; i >= 0; --i)
-        if (!eq_.V[k][i].is_zero()) first_row[k] = i;
+      for (int i = 0; i < nq_; ++i)
+        if (!eq_.V[k][i].is_zero()) nzv[k].push_back(i);
+    for (int k = 0; k < rank_; ++k)  // M0^-1 spreads a column over its coupled rows
+      for (int i = 0; i < nq_; ++i)
+        if (m0_->diagonal() ? !eq_.V[k][i].is_zero() : true) nzz[k].push_back(i);
+    auto at = [&](const char *a, int i, int k) { return std::string(a) + "[" + str(i + k * nq_) + "]"; };
     c += "/* Woodbury: V (columns in v) into ctx with Z = M0^-1 V and LDL^T of\n"
          "   S = I + V^T Z; a failed pivot names the first coordinate of V's column. */\n";
     c += "static int " + name_ + "_factor(const double *w, const double *v, double *ctx) {\n";
     c += "  double *z = ctx + " + zoff + ", *s = ctx + " + soff + ";\n";
     c += "  double S[" + str(rank_ * rank_) + "];\n";
-    c += "  int i, j, k;\n";
     c += "  memcpy(ctx, v, sizeof(double) * " + str(nq_ * rank_) + ");\n";
-    c += "  memcpy(z, v, sizeof(double) * " + str(nq_ * rank_) + ");\n";
-    c += "  for (k = 0; k < " + r + "; ++k) " + name_ + "_m0_solve(w, z + k * " + nq + ");\n";
-    c += "  for (j = 0; j < " + r + "; ++j)\n";
-    c += "    for (i = j; i < " + r + "; ++i) {\n";
-    c += "      double sum = i == j ? 1.0 : 0.0;\n";
-    c += "      for (k = 0; k < " + nq + "; ++k) sum += v[k + i * " + nq + "] * z[k + j * " + nq + "];\n";
-    c += "      S[i + j * " + r + "] = sum;\n";
-    c += "    }\n";
+    if (m0_->diagonal()) {
+      for (int k = 0; k < rank_; ++k)
+        for (int i : nzv[k]) {
+          c += "  " + at("z", i, k) + " = " + at("v", i, k) + " * w[" + str(m0_->dinv_index(i)) + "];\n";
+          woodbury_factor_ops_ += 1;
+        }
+    } else {
+      woodbury_factor_ops_ += rank_ * m0_->solve_operations();
+      c += "  memcpy(z, v, sizeof(double) * " + str(nq_ * rank_) + ");\n";
+      for (int k = 0; k < rank_; ++k) c += "  " + name_ + "_m0_solve(w, z + " + str(k * nq_) + ");\n";
+    }
+    for (int j = 0; j < rank_; ++j)
+      for (int i = j; i < rank_; ++i) {
+        std::string sum = i == j ? "1.0" : "0.0";
+        for (int l : nzv[i])
+          if (std::find(nzz[j].begin(), nzz[j].end(), l) != nzz[j].end()) {
+            sum += " + " + at("v", l, i) + " * " + at("z", l, j);
+            woodbury_factor_ops_ += 2;
+          }
+        c += "  S[" + str(i + j * rank_) + "] = " + sum + ";\n";
+      }
+    woodbury_factor_ops_ += s_->factor_operations();
+    woodbury_solve_ops_ += s_->solve_operations();
     c += s_->factor([&](int i, int j) { return "S[" + str(i + j * rank_) + "]"; },
                     [](int k) { return "s[" + str(k) + "]"; },
-                    [&](int j) { return "return " + str(1 + first_row[j]) + ";"; });
+                    [&](int j) { return "return " + str(1 + (nzv[j].empty() ? 0 : nzv[j][0])) + ";"; });
     c += "  return 0;\n}\n\n";
     c += "static void " + name_ + "_solve(const double *w, const double *ctx, double *b) {\n";
     c += "  const double *v = ctx, *z = ctx + " + zoff + ", *s = ctx + " + soff + ";\n";
     c += "  double u[" + r + "];\n";
-    c += "  int i, k;\n";
     c += "  " + name_ + "_m0_solve(w, b);\n";
-    c += "  for (k = 0; k < " + r + "; ++k) {\n";
-    c += "    u[k] = 0.0;\n";
-    c += "    for (i = 0; i < " + nq + "; ++i) u[k] += v[i + k * " + nq + "] * b[i];\n";
-    c += "  }\n";
+    for (int k = 0; k < rank_; ++k) {
+      std::string sum = "0.0";
+      for (int l : nzv[k]) sum += " + " + at("v", l, k) + " * b[" + str(l) + "]";
+      woodbury_solve_ops_ += 2 * long(nzv[k].size());
+      c += "  u[" + str(k) + "] = " + sum + ";\n";
+    }
     c += s_->solve([](int k) { return "s[" + str(k) + "]"; },
                    [](int i) { return "u[" + str(i) + "]"; });
-    c += "  for (k = 0; k < " + r + "; ++k)\n";
-    c += "    for (i = 0; i < " + nq + "; ++i) b[i] -= z[i + k * " + nq + "] * u[k];\n";
+    for (int k = 0; k < rank_; ++k)
+      for (int l : nzz[k]) {
+        c += "  b[" + str(l) + "] -= " + at("z", l, k) + " * u[" + str(k) + "];\n";
+        woodbury_solve_ops_ += 2;
+      }
     c += "}\n\n";
   } else {
     c += "static void " + name_ + "_solve(const double *w, const double *ctx, double *b) {\n";
@@ -290,11 +316,9 @@ std::string Emitter::mass_helpers() {
   return c;
 }
 
-long solve_cost(const SparseLDL *m0, const SparseLDL *full, const SparseLDL *s, int nq, int r) {
-  if (full) return full->solve_operations();
-  long c = m0 ? m0->solve_operations() : 0;
-  if (s) c += 4L * nq * r + s->solve_operations();
-  return c;
+long Emitter::solve_cost() const {
+  if (full_) return full_->solve_operations();
+  return m0_->solve_operations() + woodbury_solve_ops_;
 }
 
 // Declares f and the mass inputs, assigns f and this evaluation's M (or V).
@@ -311,10 +335,7 @@ std::string Emitter::mass_inputs(FunctionWriter &w) {
   for (int k = 0; k < rank_; ++k)
     for (int i = 0; i < nq_; ++i)
       if (!eq_.V[k][i].is_zero()) w.assign("v[" + str(i + k * nq_) + "]", dag_.from(eq_.V[k][i]));
-  long fops = full_ ? full_->factor_operations()
-                    : s_ ? rank_ * (m0_->solve_operations() + long(rank_ + 1) * nq_) +
-                               s_->factor_operations()
-                         : 0;
+  long fops = full_ ? full_->factor_operations() : woodbury_factor_ops_;
   std::string ctx = (full_ || s_) ? "ctx" : "0";
   if (full_ || s_) {
     w.text("  {\n    int status = " + name_ + "_factor(w, " + std::string(full_ ? "m" : "v") +
@@ -322,7 +343,7 @@ std::string Emitter::mass_inputs(FunctionWriter &w) {
            fops);
   }
   w.text("  " + name_ + "_solve(w, " + ctx + ", f);\n",
-         solve_cost(m0_.get(), full_.get(), s_.get(), nq_, rank_));
+         solve_cost());
   return ctx;
 }
 
@@ -390,7 +411,7 @@ std::string Emitter::fn_jac_x() {
   body += "    }\n  }\n  return 0;\n";
   long ncols = 0;
   for (int cc = 0; cc < nx; ++cc) ncols += !G[cc].empty();
-  w.text(body, ncols * solve_cost(m0_.get(), full_.get(), s_.get(), nq_, rank_));
+  w.text(body, ncols * solve_cost());
   return define("jac_x",
                 "double t, const double *x, const double *p, const double *w, double *xdot,\n"
                 "    double *jac",
@@ -413,7 +434,7 @@ std::string Emitter::fn_jac_p() {
     for (auto &e : G[c]) w.assign("b[" + str(e.first) + "]", dag_.from(e.second));
     w.text("  " + name_ + "_solve(w, " + ctx + ", b);\n  for (i = 0; i < " + str(nq_) +
            "; ++i) jac[" + str(nq_ + c * nx) + " + i] = -b[i];\n");
-    ops += solve_cost(m0_.get(), full_.get(), s_.get(), nq_, rank_);
+    ops += solve_cost();
   }
   w.text("  return 0;\n", ops);
   return define("jac_p", "double t, const double *x, const double *p, const double *w, double *jac", w);
