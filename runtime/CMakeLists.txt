@@ -56,3 +56,4 @@ target_link_libraries(ttb PRIVATE libttb ttb_shipped)
 if(TARGET ttbgen)
   add_dependencies(ttb ttbgen) # ttb runs it for model files
 endif()
+add_subdirectory(fit)

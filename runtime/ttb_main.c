@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ttb_cli.h"
+#include "ttb_fit.h"
 #include "ttb_integrate.h"
 #include "ttb_modes_cmd.h"
 #include "ttb_registry.h"
@@ -16,6 +17,7 @@
 
 static const char usage[] =
     "usage: ttb run MODEL [options]   integrate MODEL, write OUT/MODEL.csv, _summary.csv, .png\n"
+    "       ttb fit FIT.lua [options] calibrate parameters (ttb fit --help)\n"
     "       ttb list                  list the shipped models\n"
     "       ttb info MODEL [--set N=V]  coordinates, parameters, outputs and reports of MODEL\n"
     "       ttb modes MODEL [options] natural frequencies about the static equilibrium\n"
@@ -206,5 +208,6 @@ int main(int argc, char **argv) {
     if (argc < 3) return ttb_cli_usage("%s", "usage: ttb run MODEL [options]");
     return cmd_run(argc - 2, argv + 2);
   }
+  if (strcmp(cmd, "fit") == 0) return ttb_fit_main(argc - 2, argv + 2);
   return ttb_cli_usage("unknown command '%s'", cmd);
 }

@@ -59,3 +59,4 @@ add_test(NAME cli_model_file_error
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
           ${expect_failure} "^ttbgen: .*unknown_name.lua:5: unknown name 'sinn'"
           $<TARGET_FILE:ttb> run ${bad}/unknown_name.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+add_subdirectory(fit)

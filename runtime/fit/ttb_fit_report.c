@@ -1,0 +1,169 @@
+/* ttb_fit_report.c: tables, result files and the plot of a fit. */
+#include "ttb_fit_report.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ttb_figure.h"
+#include "ttb_fs.h"
+
+static double rms(const double *r, const ttb_fit_problem *pb, int ds) {
+  double s = 0.0;
+  long i, n = 0;
+  for (i = 0; i < pb->nobs; i++)
+    if (pb->obs[i].dataset == ds) s += r[i] * r[i], n++;
+  return n ? sqrt(s / (double)n) : 0.0;
+}
+
+/* The time of observation o, NAN for a statistic over a run. */
+static double obs_time(const ttb_fit_problem *pb, const ttb_fit_obs *o) {
+  return o->stat <= TTB_STAT_AT ? pb->runs[o->run].t[o->it] : NAN;
+}
+
+void ttb_fit_report_print(FILE *fp, const ttb_fit_problem *pb, const ttb_fit_result *res,
+                          long max_rows) {
+  const int nf = pb->nf;
+  int i, j;
+  long k;
+  fprintf(fp, "\n%s after %d iterations, %ld evaluations, %.3g s: cost %.6g -> %.6g\n",
+          res->converged ? "converged" : "stopped", res->iterations, res->evaluations,
+          res->seconds, res->cost0, res->cost);
+  fprintf(fp, "  (%s)\n", res->message);
+  fprintf(fp, "\n  %-16s %14s %14s %14s %s\n", "parameter", "start", "fitted", "std. error",
+          "space");
+  for (i = 0; i < nf; i++)
+    fprintf(fp, "  %-16s %14.8g %14.8g %14.4g %s\n", pb->par[i].name, res->start[i],
+            res->value[i], res->se[i], pb->par[i].log ? "log" : "linear");
+  if (nf > 1) {
+    fprintf(fp, "\n  correlation\n  %-16s", "");
+    for (j = 0; j < nf; j++) fprintf(fp, " %10.10s", pb->par[j].name);
+    for (i = 0; i < nf; i++) {
+      fprintf(fp, "\n  %-16s", pb->par[i].name);
+      for (j = 0; j < nf; j++) fprintf(fp, " %10.4f", res->corr[i + j * nf]);
+    }
+    fputc('\n', fp);
+  }
+  if (res->warnings[0]) fprintf(fp, "\n%s", res->warnings);
+  fprintf(fp, "\n  %-48s %8s %14s %14s\n", "data set", "points", "RMS res before", "after");
+  for (i = 0; i < pb->ndata; i++) {
+    long n = 0;
+    for (k = 0; k < pb->nobs; k++) n += pb->obs[k].dataset == i;
+    fprintf(fp, "  %-48.48s %8ld %14.6g %14.6g\n", pb->data[i].label, n, rms(res->r0, pb, i),
+            rms(res->r, pb, i));
+  }
+  if (pb->nobs > max_rows) return;
+  fprintf(fp, "\n  %-28s %-16s %-8s %10s %12s %12s %12s %12s\n", "observation", "output", "stat",
+          "t [s]", "data", "model before", "model after", "residual");
+  for (k = 0; k < pb->nobs; k++) {
+    const ttb_fit_obs *o = &pb->obs[k];
+    const char *f = strrchr(pb->data[o->dataset].file, '/');
+    char where[64];
+    snprintf(where, sizeof where, "%s:%ld", f ? f + 1 : pb->data[o->dataset].file, o->line);
+    fprintf(fp, "  %-28.28s %-16.16s %-8s %10.4g %12.5g %12.5g %12.5g %12.4g\n", where,
+            pb->m->output_names[o->output], ttb_fit_stat_name(o->stat), obs_time(pb, o),
+            o->value, res->model0[k], res->model[k], res->r[k]);
+  }
+}
+
+static int write_values(const char *path, const ttb_fit_problem *pb, const ttb_fit_result *res,
+                        ttb_error *err) {
+  ttb_atomic a;
+  int i, rc;
+  if ((rc = ttb_atomic_open(&a, path, err))) return rc;
+  fprintf(a.fp, "# ttb fit of model %s: cost %.10g -> %.10g in %d iterations%s\n", pb->m->name,
+          res->cost0, res->cost, res->iterations, res->converged ? "" : " (not converged)");
+  for (i = 0; i < pb->nf; i++)
+    fprintf(a.fp, "# %s: standard error %.6g%s\n%s=%.17g\n", pb->par[i].name, res->se[i],
+            res->identifiable[i] ? "" : " (not identifiable)", pb->par[i].name, res->value[i]);
+  return ttb_atomic_commit(&a, err);
+}
+
+static int write_residuals(const char *path, const ttb_fit_problem *pb,
+                           const ttb_fit_result *res, ttb_error *err) {
+  ttb_atomic a;
+  long k;
+  int rc;
+  if ((rc = ttb_atomic_open(&a, path, err))) return rc;
+  fprintf(a.fp, "dataset,line,run,output,stat,t [s],value,weight,model_before,model_after,"
+                "residual_before,residual_after\n");
+  for (k = 0; k < pb->nobs; k++) {
+    const ttb_fit_obs *o = &pb->obs[k];
+    fprintf(a.fp, "%s,%ld,\"%s\",%s,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
+            pb->data[o->dataset].file, o->line, pb->runs[o->run].label,
+            pb->m->output_names[o->output], ttb_fit_stat_name(o->stat), obs_time(pb, o),
+            o->value, o->weight, res->model0[k], res->model[k], res->r0[k], res->r[k]);
+  }
+  return ttb_atomic_commit(&a, err);
+}
+
+/* One panel per data set: data, initial and fitted model over t (time
+   histories) or over the observation number (features). */
+static int plot(const char *path, const ttb_fit_problem *pb, const ttb_fit_result *res,
+                ttb_error *err) {
+  ttb_panel *panels = calloc((size_t)pb->ndata, sizeof *panels);
+  ttb_curve *curves = calloc((size_t)pb->ndata * 3, sizeof *curves);
+  double *x = malloc(sizeof(double) * (size_t)pb->nobs * 4), *ys[3];
+  int d, c, rc = 0;
+  long k, n = 0;
+  if (!panels || !curves || !x) {
+    rc = ttb_fail(err, TTB_ENOMEM, "out of memory for the plot");
+    goto done;
+  }
+  ys[0] = x + pb->nobs, ys[1] = ys[0] + pb->nobs, ys[2] = ys[1] + pb->nobs;
+  for (d = 0; d < pb->ndata; d++) {
+    static const char *const labels[] = {"data", "initial", "fitted"};
+    long first = n;
+    for (k = 0; k < pb->nobs; k++) {
+      const ttb_fit_obs *o = &pb->obs[k];
+      if (o->dataset != d) continue;
+      x[n] = pb->data[d].features ? (double)(n - first + 1) : obs_time(pb, o);
+      ys[0][n] = o->value, ys[1][n] = res->model0[k], ys[2][n] = res->model[k];
+      n++;
+    }
+    for (c = 0; c < 3; c++) {
+      ttb_curve *cv = &curves[d * 3 + c];
+      cv->label = labels[c], cv->x = x + first, cv->y = ys[c] + first, cv->n = n - first;
+      cv->stride = 1;
+    }
+    panels[d].title = pb->data[d].label;
+    panels[d].xlabel = pb->data[d].features ? "observation" : "t [s]";
+    panels[d].ylabel = pb->data[d].features ? "value" : pb->m->output_names[pb->data[d].output];
+    panels[d].curves = &curves[d * 3];
+    panels[d].ncurves = 3;
+  }
+  rc = ttb_figure(path, panels, pb->ndata, pb->ndata > 1 ? 2 : 1, "fit: data, initial, fitted",
+                  err);
+done:
+  free(panels);
+  free(curves);
+  free(x);
+  return rc;
+}
+
+int ttb_fit_report_write(const char *out_dir, const char *name, const ttb_fit_problem *pb,
+                         const ttb_fit_result *res, FILE *log, ttb_error *err) {
+  size_t len = strlen(out_dir) + strlen(name) + 32;
+  char *path = malloc(len);
+  int rc;
+  if (!path) return ttb_fail(err, TTB_ENOMEM, "out of memory");
+  if ((rc = ttb_mkdirs(out_dir, err))) goto done;
+  snprintf(path, len, "%s/%s_fit.txt", out_dir, name);
+  if ((rc = write_values(path, pb, res, err))) goto done;
+  if (log) fprintf(log, "\nwrote %s (name=value overrides for ttb run --set)\n", path);
+  snprintf(path, len, "%s/%s_residuals.csv", out_dir, name);
+  if ((rc = write_residuals(path, pb, res, err))) goto done;
+  if (log) fprintf(log, "wrote %s\n", path);
+  snprintf(path, len, "%s/%s_fit.png", out_dir, name);
+  rc = plot(path, pb, res, err);
+  if (rc == TTB_ENOGNUPLOT) {
+    fprintf(log ? log : stderr, "warning: %s\n", err ? err->msg : "gnuplot not found");
+    ttb_error_clear(err);
+    rc = 0;
+  } else if (rc == 0 && log) {
+    fprintf(log, "wrote %s\n", path);
+  }
+done:
+  free(path);
+  return rc;
+}

@@ -1,0 +1,62 @@
+/*
+ * ttb_sens.h: forward sensitivities of a model's state and outputs with
+ * respect to some of its fit parameters (those marked fit = true, the columns
+ * of jac_p).
+ *
+ * For parameters p_k (k < nf) the sensitivities S_k = dx/dp_k obey
+ *   S_k' = J_x(t, x) S_k + J_p(t, x)[:, k],
+ * integrated alongside x as one augmented system of nx (1 + nf) states, a
+ * ttb_model of its own (rhs only) that ttb_integrate advances like any model.
+ * Its state is laid out as a mechanical one, [Q, V] with
+ *   Q = [q, dq/dp_0, ..., dq/dp_{nf-1}],  V = [q', dq'/dp_0, ...],
+ * so that messages name "d<coord>/d<param>". With the same fixed-step RK4 grid
+ * the result is the exact derivative of the discrete solution; with dopri5 the
+ * sensitivities take part in the error control.
+ *
+ * What the generator does not emit is differenced centrally, with step
+ * h_k = 1e-6 |p_k| (1e-6 when p_k = 0) and the work array precomputed at
+ * p +- h_k e_k:
+ *  - the initial sensitivity of the static equilibrium, dq0/dp = -K^-1 dg/dp,
+ *    K from static_residual, dg/dp by central differences of static_residual
+ *    in p (dq0'/dp = 0);
+ *  - output sensitivities dy/dp_k = dy/dx S_k + dy/dx' S_k' + dy/dp_k, as one
+ *    central difference of `outputs` along (S_k, S_k', e_k) per parameter:
+ *    2 nf output calls per sample, no integration (exact for outputs linear
+ *    in x, x' and p up to rounding).
+ */
+#ifndef TTB_SENS_H
+#define TTB_SENS_H
+
+#include "ttb_model.h"
+#include "ttb_status.h"
+
+typedef struct ttb_sens ttb_sens;
+
+/*
+ * For m and the nf parameters whose jac_p columns are cols[0..nf) (indices
+ * into m->fit_params). nf = 0 gives the plain model. The object is for one
+ * thread at a time (the augmented rhs writes its scratch).
+ */
+int ttb_sens_alloc(ttb_sens **s, const ttb_model *m, int nf, const int *cols, ttb_error *err);
+void ttb_sens_free(ttb_sens *s);
+
+/* Sets the parameters p (np values, copied) and precomputes the work arrays;
+   with_sens = 0 integrates the state alone. */
+int ttb_sens_set_params(ttb_sens *s, const double *p, int with_sens, ttb_error *err);
+
+/* The system to integrate and its (p, w) arguments of ttb_integrate; nx of
+   the system is that of the model without sensitivities. */
+const ttb_model *ttb_sens_system(const ttb_sens *s);
+const double *ttb_sens_p(const ttb_sens *s);
+const double *ttb_sens_w(const ttb_sens *s);
+
+/* X0 of the system: the static equilibrium at t0 (or rest) and, with
+   sensitivities, its derivative as described above. */
+int ttb_sens_initial_state(ttb_sens *s, double t0, int from_rest, double *X0, ttb_error *err);
+
+/* y = outputs at (t, X) of the system, Xdot its derivative there; with
+   sensitivities and dy != NULL also dy[i + k ny] = dy_i/dp_k. */
+int ttb_sens_outputs(ttb_sens *s, double t, const double *X, const double *Xdot, double *y,
+                     double *dy, ttb_error *err);
+
+#endif

@@ -1,0 +1,159 @@
+/* ttb_table.c: the fitter's CSV reader. */
+#define _POSIX_C_SOURCE 200809L
+#include "ttb_table.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+void ttb_table_free(ttb_table *t) {
+  long i;
+  for (i = 0; i < (long)t->ncol; i++) free(t->header[i]);
+  for (i = 0; i < t->nrow * t->ncol; i++) free(t->field[i]);
+  free(t->header);
+  free(t->field);
+  free(t->line);
+  free(t->file);
+  memset(t, 0, sizeof *t);
+}
+
+/* s without surrounding blanks and quotes, as a new string. */
+static char *trimmed(const char *s, size_t n) {
+  char *r;
+  while (n && (*s == ' ' || *s == '\t' || *s == '"')) s++, n--;
+  while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '"' || s[n - 1] == '\r' ||
+               s[n - 1] == '\n'))
+    n--;
+  if (!(r = malloc(n + 1))) return NULL;
+  memcpy(r, s, n);
+  r[n] = '\0';
+  return r;
+}
+
+static int count_fields(const char *s) {
+  int n = 1;
+  for (; *s; s++) n += *s == ',';
+  return n;
+}
+
+/* Splits line into n fields appended to *out. */
+static int split(const char *line, int n, char **out) {
+  int i;
+  for (i = 0; i < n; i++) {
+    size_t len = strcspn(line, ",");
+    if (!(out[i] = trimmed(line, len))) return -1;
+    line += len + (line[len] == ',');
+  }
+  return 0;
+}
+
+static int blank(const char *s) {
+  s += strspn(s, " \t\r\n");
+  return *s == '\0' || *s == '#';
+}
+
+int ttb_table_read(const char *path, ttb_table *t, ttb_error *err) {
+  FILE *fp;
+  char *buf = NULL;
+  size_t cap = 0;
+  long lineno = 0, cap_rows = 0;
+  int rc = 0, i, j;
+  memset(t, 0, sizeof *t);
+  if (!(fp = fopen(path, "r")))
+    return ttb_fail(err, TTB_EIO, "%s: cannot open the data file: %s", path, strerror(errno));
+  if (!(t->file = strdup(path))) {
+    fclose(fp);
+    return ttb_fail(err, TTB_ENOMEM, "out of memory");
+  }
+  while (getline(&buf, &cap, fp) >= 0) {
+    int n;
+    lineno++;
+    if (blank(buf)) continue;
+    n = count_fields(buf);
+    if (!t->header) {
+      if (!(t->header = calloc((size_t)n, sizeof(char *))) || split(buf, n, t->header)) {
+        rc = ttb_fail(err, TTB_ENOMEM, "out of memory");
+        break;
+      }
+      t->ncol = n;
+      t->header_line = lineno;
+      for (i = 0; i < n && !rc; i++) {
+        if (!t->header[i][0])
+          rc = ttb_fail(err, TTB_EINVAL, "%s:%ld: column %d has no name", path, lineno, i + 1);
+        for (j = 0; j < i && !rc; j++)
+          if (strcmp(t->header[i], t->header[j]) == 0)
+            rc = ttb_fail(err, TTB_EINVAL, "%s:%ld: columns %d and %d are both called '%s'",
+                          path, lineno, j + 1, i + 1, t->header[i]);
+      }
+      if (rc) break;
+      continue;
+    }
+    if (n < t->ncol) {
+      rc = ttb_fail(err, TTB_EINVAL, "%s:%ld: %d fields, the header has %d: column %d (%s) is "
+                    "missing", path, lineno, n, t->ncol, n + 1, t->header[n]);
+      break;
+    }
+    if (n > t->ncol) {
+      rc = ttb_fail(err, TTB_EINVAL, "%s:%ld: %d fields, the header has only %d columns", path,
+                    lineno, n, t->ncol);
+      break;
+    }
+    if (t->nrow == cap_rows) {
+      long nc = cap_rows ? 2 * cap_rows : 256;
+      char **f = realloc(t->field, sizeof(char *) * (size_t)(nc * t->ncol));
+      long *l = f ? realloc(t->line, sizeof(long) * (size_t)nc) : NULL;
+      if (f) t->field = f;
+      if (!l) {
+        rc = ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+        break;
+      }
+      t->line = l;
+      cap_rows = nc;
+    }
+    if (split(buf, n, t->field + t->nrow * t->ncol)) {
+      rc = ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+      break;
+    }
+    t->line[t->nrow++] = lineno;
+  }
+  free(buf);
+  fclose(fp);
+  if (!rc && !t->header) rc = ttb_fail(err, TTB_EINVAL, "%s: empty file, no header line", path);
+  if (!rc && t->nrow == 0) rc = ttb_fail(err, TTB_EINVAL, "%s: no data rows", path);
+  if (rc) ttb_table_free(t);
+  return rc;
+}
+
+int ttb_table_column(const ttb_table *t, const char *name) {
+  size_t n = strlen(name);
+  int i;
+  for (i = 0; i < t->ncol; i++) {
+    const char *h = t->header[i];
+    if (strcmp(h, name) == 0 || (strncmp(h, name, n) == 0 && h[n] == ' ' && h[n + 1] == '['))
+      return i;
+  }
+  return -1;
+}
+
+const char *ttb_table_text(const ttb_table *t, long r, int c) {
+  return t->field[r * t->ncol + c];
+}
+
+const char *ttb_table_where(const ttb_table *t, long r, int c, char *buf, int size) {
+  snprintf(buf, (size_t)size, "%s:%ld: column %d (%s)", t->file, r < 0 ? t->header_line : t->line[r], c + 1,
+           t->header[c]);
+  return buf;
+}
+
+int ttb_table_number(const ttb_table *t, long r, int c, double *v, ttb_error *err) {
+  const char *s = ttb_table_text(t, r, c);
+  char *end, where[512];
+  errno = 0;
+  *v = strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v))
+    return ttb_fail(err, TTB_EINVAL, "%s: '%s' is not a finite number",
+                    ttb_table_where(t, r, c, where, sizeof where), s);
+  return 0;
+}
