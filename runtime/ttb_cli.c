@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ttb_params.h"
 #include "ttb_shipped.h"
@@ -47,4 +48,63 @@ int ttb_cli_params(const ttb_model *m, const char *const *sets, int nsets, doubl
       return -1;
     }
   return 0;
+}
+
+int ttb_setlist_add(ttb_setlist *l, const char *item) {
+  if (l->n == l->cap) {
+    int cap = l->cap ? 2 * l->cap : 16;
+    const char **items = realloc(l->items, sizeof *items * (size_t)cap);
+    if (!items) return -1;
+    l->items = items;
+    l->cap = cap;
+  }
+  l->items[l->n++] = item;
+  return 0;
+}
+
+int ttb_setlist_read(ttb_setlist *l, const char *path) {
+  FILE *f = fopen(path, "rb");
+  char *text, *line, **files;
+  long size;
+  int lineno = 0;
+  if (!f || fseek(f, 0, SEEK_END) != 0 || (size = ftell(f)) < 0 || fseek(f, 0, SEEK_SET) != 0) {
+    fprintf(stderr, "ttb: %s: cannot read the overrides file\n", path);
+    if (f) fclose(f);
+    return -1;
+  }
+  text = malloc((size_t)size + 1);
+  files = realloc(l->files, sizeof *files * (size_t)(l->nfiles + 1));
+  if (!text || !files || fread(text, 1, (size_t)size, f) != (size_t)size) {
+    fprintf(stderr, "ttb: %s: cannot read the overrides file\n", path);
+    free(text);
+    if (files) l->files = files;
+    fclose(f);
+    return -1;
+  }
+  fclose(f);
+  text[size] = '\0';
+  l->files = files;
+  l->files[l->nfiles++] = text;
+  for (line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+    char *from, *to;
+    lineno++;
+    for (from = to = line; *from; from++) /* names and numbers hold no blanks */
+      if (*from != ' ' && *from != '\t' && *from != '\r') *to++ = *from;
+    *to = '\0';
+    if (*line == '\0' || *line == '#') continue;
+    if (!strchr(line, '=')) {
+      fprintf(stderr, "ttb: %s:%d: expected name=value, got '%s'\n", path, lineno, line);
+      return -1;
+    }
+    if (ttb_setlist_add(l, line)) return -1;
+  }
+  return 0;
+}
+
+void ttb_setlist_free(ttb_setlist *l) {
+  int i;
+  for (i = 0; i < l->nfiles; i++) free(l->files[i]);
+  free(l->files);
+  free(l->items);
+  memset(l, 0, sizeof *l);
 }

@@ -14,6 +14,20 @@ int ttb_cli_usage(const char *fmt, const char *arg);
 int ttb_cli_number(const char *opt, const char *s, double *v);
 /* Opens a shipped model or a model file; prints and returns -1 on failure. */
 int ttb_cli_open(const char *arg, ttb_model_handle *h);
+/* Parameter overrides "name=value", from --set arguments and --set-file
+   files (one per line, # comments; the result file of `ttb fit`). */
+typedef struct ttb_setlist {
+  const char **items;
+  int n, cap;
+  char **files; /* file contents the items point into */
+  int nfiles;
+} ttb_setlist;
+int ttb_setlist_add(ttb_setlist *l, const char *item);
+/* Adds every line of path; prints and returns -1 when it cannot be read or a
+   line is not name=value (naming the file and line). */
+int ttb_setlist_read(ttb_setlist *l, const char *path);
+void ttb_setlist_free(ttb_setlist *l);
+
 /* Defaults with the "name=value" overrides applied; prints and returns -1
    on a bad override. p has room for m->np values. */
 int ttb_cli_params(const ttb_model *m, const char *const *sets, int nsets, double *p);

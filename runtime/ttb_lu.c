@@ -2,6 +2,7 @@
 #include "ttb_lu.h"
 
 #include <math.h>
+#include <string.h>
 
 int ttb_lu_factor(int n, double *a, int *piv, const double *scale, double rtol) {
   int i, j, k;
@@ -40,5 +41,17 @@ void ttb_lu_solve(int n, const double *lu, const int *piv, double *b) {
   for (k = n - 1; k >= 0; k--) { /* U x = y */
     b[k] /= lu[k + (long)k * n];
     for (i = 0; i < k; i++) b[i] -= lu[i + (long)k * n] * b[k];
+  }
+}
+
+void ttb_csc_to_dense(const ttb_sparsity *sp, const double *v, double *a, double *colmax) {
+  int n = sp->nrow, j, k;
+  memset(a, 0, sizeof(double) * (size_t)n * (size_t)sp->ncol);
+  for (j = 0; j < sp->ncol; j++) {
+    colmax[j] = 0.0;
+    for (k = sp->colind[j]; k < sp->colind[j + 1]; k++) {
+      a[sp->row[k] + (size_t)j * n] = v[k];
+      colmax[j] = fmax(colmax[j], fabs(v[k]));
+    }
   }
 }

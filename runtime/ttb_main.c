@@ -26,6 +26,7 @@ static const char usage[] =
     "cached in $XDG_CACHE_HOME/ttb; env TTB_GEN = ttbgen program, TTB_LIB = Lua library).\n"
     "run options:\n"
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
+    "  --set-file FILE    overrides from FILE, one name=value a line (e.g. ttb fit's result)\n"
     "  --method M         rk4 (fixed step, needs --dt) or dopri5 (adaptive, default)\n"
     "  --dt H             rk4 step; dopri5 first trial step [s]\n"
     "  --rtol R --atol A  dopri5 tolerances (default 1e-6, 1e-9)\n"
@@ -40,8 +41,8 @@ static const char usage[] =
     "  --count N          how many of the lowest modes to print (default 12)\n"
     "  --t T              time of the linearisation (default 0)\n";
 
-/* Parses the run options in argv[0..argc); sets are pointers into argv. */
-static int parse_run(int argc, char **argv, ttb_run_opts *o, const char **sets) {
+/* Parses the run options in argv[0..argc) into o and the overrides into sets. */
+static int parse_run(int argc, char **argv, ttb_run_opts *o, ttb_setlist *sets) {
   int i;
   for (i = 0; i < argc; i++) {
     const char *a = argv[i];
@@ -55,7 +56,10 @@ static int parse_run(int argc, char **argv, ttb_run_opts *o, const char **sets) 
                                                  : "unexpected argument '%s'",
                        a);
     if (strcmp(a, "--set") == 0)
-      sets[o->nsets++] = argv[i + 1];
+      ttb_setlist_add(sets, argv[i + 1]);
+    else if (strcmp(a, "--set-file") == 0) {
+      if (ttb_setlist_read(sets, argv[i + 1])) return EXIT_FAILURE;
+    }
     else if (strcmp(a, "--method") == 0) {
       if (!(o->integ.method = ttb_stepper_find(argv[i + 1])))
         return ttb_cli_usage("unknown method '%s' (rk4 or dopri5)", argv[i + 1]);
@@ -87,12 +91,12 @@ static int cmd_run(int argc, char **argv) {
   ttb_run_opts o;
   ttb_model_handle h;
   ttb_error err;
-  const char **sets = malloc(sizeof *sets * (size_t)(argc + 1));
+  ttb_setlist sets = {0};
   int rc;
-  if (!sets) return EXIT_FAILURE;
   ttb_run_defaults(&o);
-  o.sets = sets;
-  if ((rc = parse_run(argc - 1, argv + 1, &o, sets)) == 0) {
+  if ((rc = parse_run(argc - 1, argv + 1, &o, &sets)) == 0) {
+    o.sets = sets.items;
+    o.nsets = sets.n;
     if (ttb_cli_open(argv[0], &h) != 0) {
       rc = EXIT_FAILURE;
     } else {
@@ -103,7 +107,7 @@ static int cmd_run(int argc, char **argv) {
       ttb_model_close(&h);
     }
   }
-  free(sets);
+  ttb_setlist_free(&sets);
   return rc;
 }
 

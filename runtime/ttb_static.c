@@ -30,18 +30,6 @@ static double norm_inf(int n, const double *v, int *where) {
 }
 
 /* Dense column-major K from its CSC values, and each column's largest |entry|. */
-static void csc_to_dense(const ttb_sparsity *sp, const double *v, double *a, double *colmax) {
-  int n = sp->nrow, j, k;
-  memset(a, 0, sizeof(double) * (size_t)n * (size_t)sp->ncol);
-  for (j = 0; j < sp->ncol; j++) {
-    colmax[j] = 0.0;
-    for (k = sp->colind[j]; k < sp->colind[j + 1]; k++) {
-      a[sp->row[k] + (long)j * n] = v[k];
-      colmax[j] = fmax(colmax[j], fabs(v[k]));
-    }
-  }
-}
-
 static int residual(const ttb_model *m, const double *p, const double *w, double t,
                     const double *q, double *g, double *kv, ttb_error *err) {
   int rc = m->static_residual(t, q, p, w, g, kv);
@@ -90,7 +78,7 @@ int ttb_static_solve(const ttb_model *m, const double *p, const double *w, doubl
                     m->name, it, gn, m->coord_names[where], dqn);
       break;
     }
-    csc_to_dense(sp, kv, a, colmax);
+    ttb_csc_to_dense(sp, kv, a, colmax);
     where = ttb_lu_factor(n, a, piv, colmax, PIVOT_RTOL);
     if (where >= 0) {
       rc = ttb_fail(err, TTB_ESINGULAR,

@@ -165,18 +165,6 @@ const double *ttb_sens_w(const ttb_sens *s) {
 }
 
 /* Dense column-major K from its CSC values, and each column's largest |entry|. */
-static void dense_stiffness(const ttb_sparsity *sp, const double *v, double *a, double *colmax) {
-  int n = sp->nrow, j, k;
-  memset(a, 0, sizeof(double) * (size_t)n * (size_t)sp->ncol);
-  for (j = 0; j < sp->ncol; j++) {
-    colmax[j] = 0.0;
-    for (k = sp->colind[j]; k < sp->colind[j + 1]; k++) {
-      a[sp->row[k] + (size_t)j * n] = v[k];
-      colmax[j] = fmax(colmax[j], fabs(v[k]));
-    }
-  }
-}
-
 /* dq0/dp_k = -K^-1 (g(p + h e_k) - g(p - h e_k)) / 2h into the Q part of X0. */
 static int static_sensitivities(ttb_sens *s, double t0, double *X0, ttb_error *err) {
   const ttb_model *m = s->m;
@@ -186,7 +174,7 @@ static int static_sensitivities(ttb_sens *s, double t0, double *X0, ttb_error *e
   int k, i, rc, sing;
   if ((rc = m->static_residual(t0, s->x, s->p, s->w, NULL, kv)))
     return ttb_fail(err, TTB_EMODEL, "model %s: static_residual failed with code %d", m->name, rc);
-  dense_stiffness(m->stiff_sparsity, kv, a, colmax);
+  ttb_csc_to_dense(m->stiff_sparsity, kv, a, colmax);
   if ((sing = ttb_lu_factor(nq, a, s->piv, colmax, 1e-12)) >= 0)
     return ttb_fail(err, TTB_ESINGULAR,
                     "model %s: initial sensitivities: K = dg/dq is singular at coordinate %s",
