@@ -399,6 +399,14 @@ static int features(builder *b, int ds, const ttb_fit_spec_data *d, const ttb_ta
       break;
     }
     o.weight = w * d->weight;
+    if (d->relative) {
+      if (!(o.value != 0.0)) {
+        rc = ttb_fail(err, TTB_EINVAL, "%s: quantity %s: a relative residual needs a non-zero value",
+                      ttb_table_where(t, r, cq, where, sizeof where), qn);
+        break;
+      }
+      o.weight /= fabs(o.value);
+    }
     o.line = t->line[r];
     rc = add_obs(b, &o, o.stat == TTB_STAT_AT ? tt : NAN, err);
   }

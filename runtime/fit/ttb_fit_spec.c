@@ -276,7 +276,7 @@ static int data_call(lua_State *L, int features) {
   static const char *const kd[] = {"output", "column", "weights", "weight", "set",
                                    "length", "speed", NULL};
   static const char *const kf[] = {"quantities", "columns", "select", "ignore", "weight",
-                                   "set", NULL};
+                                   "set", "relative", NULL};
   const char *call = features ? "features" : "data";
   ttb_fit_spec *s = spec_of(L);
   ttb_fit_spec_data *d;
@@ -290,6 +290,7 @@ static int data_call(lua_State *L, int features) {
   d->file = resolve(L, s->file, file);
   free(file);
   d->weight = opt_number(L, 1, call, "weight", 1.0);
+  if (features) d->relative = opt_bool(L, 1, call, "relative");
   if (lua_getfield(L, 1, "set") != LUA_TNIL) assigns(L, lua_gettop(L), call, &d->sets, &d->nsets);
   lua_pop(L, 1);
   if (!features) {

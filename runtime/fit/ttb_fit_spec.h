@@ -16,7 +16,7 @@
  *                             y_at_2 = { "y1", "at", time = 2.0 } },
  *              columns = { speed_factor = { "v", 72.32 }, hm = "H_m" },
  *              select = { with_irregularity = 0 }, ignore = { "figure", "unit" },
- *              set = { ... } }
+ *              relative = true, set = { ... } }
  *   loss { "huber", scale = 1e-3 }    -- "none" (default), "huber", "cauchy"
  *   solver { method = "dopri5", dt = 0, rtol = 1e-8, atol = 1e-12,
  *            max_iterations = 100, threads = 0, from_rest = false,
@@ -29,7 +29,8 @@
  * factor for the whole set. features: one row per scalar feature, columns
  * `quantity` and `value` (optionally `weight`, `time`), every other column a
  * model parameter, a column mapped by `columns` to a parameter (times a
- * scale), a `select`ed or an `ignore`d one. Rows whose quantity is not in
+ * scale), a `select`ed or an `ignore`d one; relative = true divides each
+ * residual by |value| (features of different units fitted together). Rows whose quantity is not in
  * `quantities` are skipped; without `quantities`, quantity "<output>_max" is
  * max |output|, "<output>_rms" its RMS.
  */
@@ -64,6 +65,7 @@ typedef struct ttb_fit_colmap { /* a features column that sets a parameter */
 
 typedef struct ttb_fit_spec_data {
   int features;       /* 0: time history, 1: features table */
+  int relative;       /* features: residuals relative to each value (weight / |value|) */
   char *file;         /* resolved against the fit file's directory */
   char where[TTB_WHERE_MAX];
   char *output, *column, *weights, *length, *speed;
