@@ -1,10 +1,46 @@
 # Examples: one study per file, each reproducing a figure or table of the
 # paper; each runs as a ctest into the build directory.
 
-add_executable(three_mass_fig3 three_mass_fig3.c)
-set_target_properties(three_mass_fig3 PROPERTIES C_EXTENSIONS OFF)
-target_link_libraries(three_mass_fig3 PRIVATE libttb ttb_shipped)
-target_include_directories(three_mass_fig3 PRIVATE ${CMAKE_SOURCE_DIR}/generated)
-add_test(NAME example_three_mass_fig3
-  COMMAND sh -c "rm -f \"$1/fig3.csv\" && \"$0\" \"$1\" && test -s \"$1/fig3.csv\""
-  $<TARGET_FILE:three_mass_fig3> ${CMAKE_CURRENT_BINARY_DIR}/out/three_mass_fig3)
+# What the paper studies share (study.h) and the paper's quoted responses.
+find_package(Threads REQUIRED)
+add_library(ttb_study STATIC study.c published.c)
+set_target_properties(ttb_study PROPERTIES C_EXTENSIONS OFF)
+target_include_directories(ttb_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ttb_study PUBLIC libttb Threads::Threads)
+
+# ttb_example(NAME FILE...): the program NAME from NAME.c with the shipped
+# models, and its test example_NAME: run into a fresh out/NAME, it must exit 0
+# and write every FILE there, non-empty. Model files it generates are cached
+# in the build directory.
+function(ttb_example name)
+  add_executable(${name} ${name}.c)
+  set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF)
+  target_link_libraries(${name} PRIVATE ttb_study ttb_shipped)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/generated)
+  add_test(NAME example_${name}
+    COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache
+      sh -c "prog=$0 dir=$1 && shift && rm -rf \"$dir\" && \"$prog\" \"$dir\" && cd \"$dir\" && for f; do test -s \"$f\" || { echo \"missing $dir/$f\"; exit 1; }; done"
+      $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/out/${name} ${ARGN})
+endfunction()
+
+ttb_example(three_mass_fig3 fig3.csv)
+
+set(fig_csvs "")
+foreach(f 4 5 6 7 8)
+  foreach(p a b c d)
+    list(APPEND fig_csvs fig${f}${p}.csv)
+  endforeach()
+endforeach()
+ttb_example(ttbi_study ${fig_csvs} summary.csv published_vs_computed.csv)
+target_compile_definitions(ttbi_study PRIVATE
+  "PUBLISHED_CSV=\"${CMAKE_CURRENT_SOURCE_DIR}/data/published-responses.csv\"")
+
+ttb_example(table5 table5.csv)
+
+# table4 generates models/magnetic_beam.lua with ttbgen and loads it (ttb_registry).
+ttb_example(table4 table4.csv)
+target_compile_definitions(table4 PRIVATE
+  "MAGNETIC_BEAM_LUA=\"${CMAKE_SOURCE_DIR}/models/magnetic_beam.lua\"")
+if(TARGET ttbgen)
+  add_dependencies(table4 ttbgen)
+endif()

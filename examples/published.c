@@ -1,0 +1,69 @@
+/* published.c: reader of the paper's quoted responses. */
+#define _POSIX_C_SOURCE 200809L
+#include "published.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Splits line at commas into at most n fields (the last one keeps the rest). */
+static int split(char *line, char **field, int n) {
+  int k = 0;
+  field[k++] = line;
+  while (k < n && (line = strchr(line, ',')) != NULL) {
+    *line++ = '\0';
+    field[k++] = line;
+  }
+  return k;
+}
+
+static int parse(char *line, published_row *r) {
+  char *f[7], *end;
+  if (split(line, f, 7) != 7) return -1;
+  snprintf(r->figure, sizeof r->figure, "%s", f[0]);
+  snprintf(r->quantity, sizeof r->quantity, "%s", f[1]);
+  r->speed_factor = strtod(f[2], &end);
+  if (end == f[2]) return -1;
+  r->hm = strtod(f[3], &end);
+  if (end == f[3]) return -1;
+  r->irregular = atoi(f[4]);
+  r->value = strtod(f[5], &end);
+  if (end == f[5]) return -1;
+  f[6][strcspn(f[6], "\r\n")] = '\0';
+  snprintf(r->unit, sizeof r->unit, "%s", f[6]);
+  return 0;
+}
+
+int published_read(const char *path, published_row **rows, int *n, ttb_error *err) {
+  FILE *fp = fopen(path, "r");
+  char line[512];
+  int cap = 0, lineno = 0, header = 0;
+  *rows = NULL;
+  *n = 0;
+  if (!fp) return ttb_fail(err, TTB_EIO, "cannot open %s", path);
+  while (fgets(line, sizeof line, fp)) {
+    lineno++;
+    if (line[0] == '#' || line[0] == '\n') continue;
+    if (!header++) continue; /* the column names */
+    if (*n == cap) {
+      published_row *grown = realloc(*rows, sizeof **rows * (size_t)(cap = 2 * cap + 16));
+      if (!grown) {
+        fclose(fp);
+        free(*rows);
+        *rows = NULL;
+        return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+      }
+      *rows = grown;
+    }
+    if (parse(line, &(*rows)[*n]) != 0) {
+      fclose(fp);
+      free(*rows);
+      *rows = NULL;
+      return ttb_fail(err, TTB_EINVAL, "%s:%d: expected figure,quantity,speed_factor,hm,"
+                      "with_irregularity,value,unit", path, lineno);
+    }
+    (*n)++;
+  }
+  fclose(fp);
+  return 0;
+}
