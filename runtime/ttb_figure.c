@@ -46,6 +46,10 @@ static void write_script(FILE *gp, const void *ctx) {
     fputs(" font ',12'", gp);
   }
   fputs("\nset grid\nset autoscale xfix\nset key below horizontal samplen 3\n", gp);
+  /* curve colours in the paper's order (its figures: red, green, blue, magenta, cyan) */
+  fputs("set linetype 1 lc rgb '#d62728'\nset linetype 2 lc rgb '#2ca02c'\n"
+        "set linetype 3 lc rgb '#1f4fd6'\nset linetype 4 lc rgb '#c51bc5'\n"
+        "set linetype 5 lc rgb '#17becf'\nset linetype cycle 5\n", gp);
   for (p = 0; p < f->npanels; p++) {
     const ttb_panel *pn = &f->panels[p];
     set_text(gp, "title", pn->title);

@@ -430,23 +430,27 @@ static int schedule(builder *b, int nout, ttb_error *err) {
   for (r = 0; r < pb->nruns; r++) {
     ttb_fit_run *run = &pb->runs[r];
     int feat = b->run_features[r];
-    double tol = 1e-9 * run->t_end, *t, d;
-    n = 1 + (feat ? nout + 1 : 0);
+    double tol = 1e-9 * run->t_end, *t, d, spacing = run->t_end / nout;
+    long ngrid;
+    if (!ttb_stepper_adaptive(pb->integ.method)) /* a fixed step must land on the grid */
+      spacing = fmax(1.0, floor(spacing / pb->integ.dt + 0.5)) * pb->integ.dt;
+    ngrid = feat ? (long)floor(run->t_end / spacing * (1.0 + 1e-12)) + 1 : 0;
+    n = 1 + ngrid;
     for (i = 0; i < pb->nobs; i++) n += pb->obs[i].run == r && !isnan(b->obs_t[i]);
     if (!(t = run->t = malloc(sizeof(double) * (size_t)n)) ||
         !(run->grid = calloc((size_t)n, 1)))
       return ttb_fail(err, TTB_ENOMEM, "out of memory");
     n = 0;
     t[n++] = 0.0;
-    for (i = 0; feat && i <= nout; i++) t[n++] = run->t_end * (double)i / nout;
+    for (i = 0; i < ngrid; i++) t[n++] = spacing * (double)i;
     for (i = 0; i < pb->nobs; i++)
       if (pb->obs[i].run == r && !isnan(b->obs_t[i])) t[n++] = b->obs_t[i];
     qsort(t, (size_t)n, sizeof *t, cmp_double);
     for (i = 1, j = 0; i < n; i++)
       if (t[i] - t[j] > tol) t[++j] = t[i];
     run->nt = j + 1;
-    for (i = 0; feat && i <= nout; i++) { /* flag the grid times */
-      double tg = run->t_end * (double)i / nout;
+    for (i = 0; i < ngrid; i++) { /* flag the grid times */
+      double tg = spacing * (double)i;
       long lo = 0, hi = run->nt - 1;
       while (lo < hi) {
         long mid = (lo + hi) / 2;
