@@ -20,6 +20,8 @@ int moving_force_outputs(double t, const double *x, const double *xdot, const do
 int moving_force_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int moving_force_mass(double t, const double *q, const double *p, const double *w, double *M);
+int moving_force_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
 int moving_force_duration(const double *p, double *t_end);
 
 #endif

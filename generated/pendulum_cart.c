@@ -156,6 +156,29 @@ int pendulum_cart_static_residual(double t, const double *q, const double *p, co
   return 0;
 }
 
+int pendulum_cart_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp) {
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)Jx; (void)Ja; (void)Jp;
+  double jx[12];
+  memset(jx, 0, sizeof jx);
+  jx[0] = 1.0;
+  jx[4] = 1.0;
+  const double t0 = sin(x[1]);
+  const double t1 = cos(x[1]);
+  const double t2 = x[2] + t1 * p[3] * x[3];
+  jx[5] = -(-(t0 * w[1]) + p[4] * (-(w[3] * t0 * t1 * (x[3] * x[3])) + t0 * p[3] * x[3] * t2));
+  jx[8] = p[5] * x[2] + p[4] * t2;
+  jx[11] = p[4] * (t1 * p[3] * t2 + w[3] * x[3] * (t0 * t0));
+  double ja[6];
+  memset(ja, 0, sizeof ja);
+  double jp[1];
+  memset(jp, 0, sizeof jp);
+  if (Jx) memcpy(Jx, jx, sizeof(double) * 12);
+  if (Ja) memcpy(Ja, ja, sizeof(double) * 6);
+  if (Jp) memcpy(Jp, jp, sizeof(double) * 0);
+  return 0;
+}
+
 int pendulum_cart_duration(const double *p, double *t_end) {
   (void)p; (void)t_end;
   *t_end = 5.0;
@@ -218,8 +241,10 @@ const ttb_model pendulum_cart_model = {
   .rhs = pendulum_cart_rhs,
   .jac_x = pendulum_cart_jac_x,
   .outputs = pendulum_cart_outputs,
+  .outputs_jac = pendulum_cart_outputs_jac,
   .mass = pendulum_cart_mass,
   .static_residual = pendulum_cart_static_residual,
   .jac_p = 0,
+  .static_jac_p = 0,
   .reports = 0,
 };

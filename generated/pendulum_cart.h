@@ -20,6 +20,8 @@ int pendulum_cart_outputs(double t, const double *x, const double *xdot, const d
 int pendulum_cart_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int pendulum_cart_mass(double t, const double *q, const double *p, const double *w, double *M);
+int pendulum_cart_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
 int pendulum_cart_duration(const double *p, double *t_end);
 
 #endif

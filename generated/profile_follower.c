@@ -113,6 +113,24 @@ int profile_follower_static_residual(double t, const double *q, const double *p,
   return 0;
 }
 
+int profile_follower_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp) {
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)Jx; (void)Ja; (void)Jp;
+  double jx[6];
+  memset(jx, 0, sizeof jx);
+  jx[0] = 1.0;
+  jx[2] = p[1];
+  double ja[3];
+  memset(ja, 0, sizeof ja);
+  ja[1] = 1.0;
+  double jp[1];
+  memset(jp, 0, sizeof jp);
+  if (Jx) memcpy(Jx, jx, sizeof(double) * 6);
+  if (Ja) memcpy(Ja, ja, sizeof(double) * 3);
+  if (Jp) memcpy(Jp, jp, sizeof(double) * 0);
+  return 0;
+}
+
 int profile_follower_duration(const double *p, double *t_end) {
   (void)p; (void)t_end;
   *t_end = 10.0;
@@ -175,8 +193,10 @@ const ttb_model profile_follower_model = {
   .rhs = profile_follower_rhs,
   .jac_x = profile_follower_jac_x,
   .outputs = profile_follower_outputs,
+  .outputs_jac = profile_follower_outputs_jac,
   .mass = profile_follower_mass,
   .static_residual = profile_follower_static_residual,
   .jac_p = 0,
+  .static_jac_p = 0,
   .reports = 0,
 };

@@ -20,6 +20,8 @@ int profile_follower_outputs(double t, const double *x, const double *xdot, cons
 int profile_follower_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int profile_follower_mass(double t, const double *q, const double *p, const double *w, double *M);
+int profile_follower_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
 int profile_follower_duration(const double *p, double *t_end);
 
 #endif

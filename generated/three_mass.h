@@ -21,6 +21,10 @@ int three_mass_outputs(double t, const double *x, const double *xdot, const doub
 int three_mass_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int three_mass_mass(double t, const double *q, const double *p, const double *w, double *M);
+int three_mass_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
+int three_mass_static_jac_p(double t, const double *q, const double *p, const double *w,
+    double *G);
 int three_mass_duration(const double *p, double *t_end);
 
 #endif

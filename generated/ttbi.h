@@ -21,6 +21,10 @@ int ttbi_outputs(double t, const double *x, const double *xdot, const double *p,
 int ttbi_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int ttbi_mass(double t, const double *q, const double *p, const double *w, double *M);
+int ttbi_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
+int ttbi_static_jac_p(double t, const double *q, const double *p, const double *w,
+    double *G);
 int ttbi_duration(const double *p, double *t_end);
 int ttbi_reports(const double *p, double *r);
 

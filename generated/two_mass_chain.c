@@ -158,6 +158,33 @@ int two_mass_chain_static_residual(double t, const double *q, const double *p, c
   return 0;
 }
 
+int two_mass_chain_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp) {
+  (void)t; (void)x; (void)xdot; (void)p; (void)w; (void)Jx; (void)Ja; (void)Jp;
+  double jx[12];
+  memset(jx, 0, sizeof jx);
+  jx[0] = 1.0;
+  jx[2] = w[7];
+  jx[4] = 1.0;
+  jx[5] = p[6];
+  double ja[6];
+  memset(ja, 0, sizeof ja);
+  double jp[6];
+  memset(jp, 0, sizeof jp);
+  if (Jx) memcpy(Jx, jx, sizeof(double) * 12);
+  if (Ja) memcpy(Ja, ja, sizeof(double) * 6);
+  if (Jp) memcpy(Jp, jp, sizeof(double) * 6);
+  return 0;
+}
+
+int two_mass_chain_static_jac_p(double t, const double *q, const double *p, const double *w, double *G) {
+  (void)t; (void)q; (void)p; (void)w; (void)G;
+  double gp[4];
+  memset(gp, 0, sizeof gp);
+  memcpy(G, gp, sizeof(double) * 4);
+  return 0;
+}
+
 int two_mass_chain_duration(const double *p, double *t_end) {
   (void)p; (void)t_end;
   *t_end = 10.0;
@@ -220,8 +247,10 @@ const ttb_model two_mass_chain_model = {
   .rhs = two_mass_chain_rhs,
   .jac_x = two_mass_chain_jac_x,
   .outputs = two_mass_chain_outputs,
+  .outputs_jac = two_mass_chain_outputs_jac,
   .mass = two_mass_chain_mass,
   .static_residual = two_mass_chain_static_residual,
   .jac_p = two_mass_chain_jac_p,
+  .static_jac_p = two_mass_chain_static_jac_p,
   .reports = 0,
 };

@@ -21,6 +21,10 @@ int two_mass_chain_outputs(double t, const double *x, const double *xdot, const 
 int two_mass_chain_static_residual(double t, const double *q, const double *p, const double *w,
     double *g, double *K);
 int two_mass_chain_mass(double t, const double *q, const double *p, const double *w, double *M);
+int two_mass_chain_outputs_jac(double t, const double *x, const double *xdot, const double *p,
+    const double *w, double *Jx, double *Ja, double *Jp);
+int two_mass_chain_static_jac_p(double t, const double *q, const double *p, const double *w,
+    double *G);
 int two_mass_chain_duration(const double *p, double *t_end);
 
 #endif

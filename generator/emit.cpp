@@ -90,6 +90,11 @@ class Emitter {
   std::string fn_static();
   std::string fn_duration();
   std::string fn_mass();
+  std::string fn_outputs_jac();
+  std::string fn_static_jac_p();
+  void dense_jacobian(FunctionWriter &w, const std::string &name, const std::vector<GiNaC::ex> &e,
+                      const std::vector<GiNaC::ex> &z);
+  std::vector<GiNaC::ex> fit_symbols() const;
   std::string fn_reports();
   std::string input_helper() const;
   std::string fn_precompute();
@@ -419,9 +424,7 @@ std::string Emitter::fn_jac_x() {
 }
 
 std::string Emitter::fn_jac_p() {
-  std::vector<ex> ps;
-  for (int i : fit_) ps.push_back(m_.params[i].sym);
-  auto G = columns_of(eq_.R, ps);
+  auto G = columns_of(eq_.R, fit_symbols());
   FunctionWriter w = writer("f[");
   std::string ctx = mass_inputs(w);
   int nfit = int(fit_.size()), nx = 2 * nq_;
@@ -448,6 +451,55 @@ std::string Emitter::fn_outputs() {
   return define("outputs",
                 "double t, const double *x, const double *xdot, const double *p,\n"
                 "    const double *w, double *y",
+                w);
+}
+
+// Dense derivatives of expressions e over symbols z, column-major into the local
+// array `name`: only the non-zero entries are assigned, the rest is memset.
+void Emitter::dense_jacobian(FunctionWriter &w, const std::string &name,
+                             const std::vector<ex> &e, const std::vector<ex> &z) {
+  w.text("  double " + name + "[" + str(std::max<size_t>(1, e.size() * z.size())) + "];\n  memset(" +
+         name + ", 0, sizeof " + name + ");\n");
+  for (size_t c = 0; c < z.size(); ++c)
+    for (size_t i = 0; i < e.size(); ++i)
+      if (e[i].has(z[c])) {
+        ex d = e[i].diff(ex_to<symbol>(z[c]));
+        if (!d.is_zero()) w.assign(name + "[" + str(i + c * e.size()) + "]", dag_.from(d));
+      }
+}
+
+std::vector<ex> Emitter::fit_symbols() const {
+  std::vector<ex> ps;
+  for (int i : fit_) ps.push_back(m_.params[i].sym);
+  return ps;
+}
+
+// Output sensitivities: Jx = dy/dx (ny x nx), Ja = dy/dq'' (ny x nq), Jp = dy/dp_fit.
+std::string Emitter::fn_outputs_jac() {
+  std::vector<ex> y, qdd;
+  for (const Output &o : m_.outputs) y.push_back(o.value);
+  for (const Coord &c : m_.coords) qdd.push_back(c.qdd);
+  size_t ny = y.size(), nx = 2 * nq_;
+  FunctionWriter w = writer("xdot[" + str(nq_) + " + ");
+  dense_jacobian(w, "jx", y, state_symbols(m_));
+  dense_jacobian(w, "ja", y, qdd);
+  dense_jacobian(w, "jp", y, fit_symbols());
+  w.text("  if (Jx) memcpy(Jx, jx, sizeof(double) * " + str(ny * nx) + ");\n"
+         "  if (Ja) memcpy(Ja, ja, sizeof(double) * " + str(ny * nq_) + ");\n"
+         "  if (Jp) memcpy(Jp, jp, sizeof(double) * " + str(ny * fit_.size()) + ");\n  return 0;\n");
+  return define("outputs_jac",
+                "double t, const double *x, const double *xdot, const double *p,\n"
+                "    const double *w, double *Jx, double *Ja, double *Jp",
+                w);
+}
+
+// G = dg/dp_fit (nq x nfit) of the static residual, for the sensitivity of the
+// initial equilibrium: dq0/dp = -K^-1 G.
+std::string Emitter::fn_static_jac_p() {
+  FunctionWriter w = writer("?", "q");
+  dense_jacobian(w, "gp", eq_.g, fit_symbols());
+  w.text("  memcpy(G, gp, sizeof(double) * " + str(nq_ * fit_.size()) + ");\n  return 0;\n");
+  return define("static_jac_p", "double t, const double *q, const double *p, const double *w, double *G",
                 w);
 }
 
@@ -570,6 +622,11 @@ std::string Emitter::header(const std::string &hash) const {
   c += "int " + n + "_static_residual(double t, const double *q, const double *p, const double *w,\n"
        "    double *g, double *K);\n";
   c += "int " + n + "_mass(double t, const double *q, const double *p, const double *w, double *M);\n";
+  c += "int " + n + "_outputs_jac(double t, const double *x, const double *xdot, const double *p,\n"
+       "    const double *w, double *Jx, double *Ja, double *Jp);\n";
+  if (!fit_.empty())
+    c += "int " + n + "_static_jac_p(double t, const double *q, const double *p, const double *w,\n"
+         "    double *G);\n";
   if (m_.has_duration) c += "int " + n + "_duration(const double *p, double *t_end);\n";
   if (!m_.reports.empty()) c += "int " + n + "_reports(const double *p, double *r);\n";
   c += "\n#endif\n";
@@ -639,9 +696,11 @@ std::string Emitter::descriptor(const std::string &hash) {
   field("jac_x_sparsity", "&" + n + "_jac_sparsity");
   field("stiff_sparsity", "&" + n + "_stiff_sparsity");
   field("duration", m_.has_duration ? n + "_duration" : "0");
-  for (const char *f : {"precompute", "rhs", "jac_x", "outputs", "mass", "static_residual"})
+  for (const char *f : {"precompute", "rhs", "jac_x", "outputs", "outputs_jac", "mass",
+                        "static_residual"})
     field(f, n + "_" + f);
   field("jac_p", fit_.empty() ? "0" : n + "_jac_p");
+  field("static_jac_p", fit_.empty() ? "0" : n + "_static_jac_p");
   field("reports", m_.reports.empty() ? "0" : n + "_reports");
   c += "};\n";
   return c;
@@ -655,6 +714,8 @@ EmittedModel Emitter::run(const std::string &hash) {
   functions += fn_outputs();
   functions += fn_mass();
   functions += fn_static();
+  functions += fn_outputs_jac();
+  if (!fit_.empty()) functions += fn_static_jac_p();
   if (!m_.reports.empty()) functions += fn_reports();
   if (m_.has_duration) functions += fn_duration();
   std::string pre = fn_precompute();  // last: the others have named the work slots

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -89,6 +90,14 @@ class Checker {
   void check_point(double t, const std::vector<double> &x);
   void check_jacobian(const std::string &what, const ttb_sparsity *sp, const std::vector<double> &vals,
                       const std::vector<std::vector<double>> &fd, const std::string &where) const;
+  void check_matrix(const std::string &what, const std::vector<double> &J,
+                    const std::vector<bool> &in_pattern, const std::vector<std::vector<double>> &fd,
+                    const std::string &where) const;
+  std::vector<std::vector<double>> differences(
+      size_t n, std::vector<double> z, double floor,
+      const std::function<std::vector<double>(const std::vector<double> &)> &f) const;
+  void check_sensitivities(double t, const std::vector<double> &x, const std::vector<double> &xd,
+                           const std::string &where);
   std::string state_name(int i) const {
     return i < nq_ ? d_->coord_names[i] : std::string("d/dt ") + d_->coord_names[i - nq_];
   }
@@ -99,6 +108,7 @@ class Checker {
   int nq_, nx_;
   std::vector<double> p_, w_;
   std::vector<std::vector<double>> tables_;  // one smooth test profile per input
+  mutable std::vector<std::vector<double>> noise_;  // rounding error of the last differences()
 };
 
 // Each input gets a smooth profile (two harmonics, 1 mm) on [-1000, 1000] m,
@@ -188,27 +198,61 @@ void Checker::check_jacobian(const std::string &what, const ttb_sparsity *sp,
                              const std::vector<double> &vals,
                              const std::vector<std::vector<double>> &fd, const std::string &where) const {
   size_t nrow = fd.size(), ncol = fd.empty() ? 0 : fd[0].size();
-  std::vector<std::vector<double>> J(nrow, std::vector<double>(ncol, 0.0));
-  std::vector<std::vector<bool>> in(nrow, std::vector<bool>(ncol, false));
+  std::vector<double> J(nrow * ncol, 0.0);
+  std::vector<bool> in(nrow * ncol, false);
   for (size_t j = 0; j < ncol; ++j)
     for (int k = sp->colind[j]; k < sp->colind[j + 1]; ++k) {
-      J[sp->row[k]][j] = vals[k];
-      in[sp->row[k]][j] = true;
+      J[sp->row[k] + j * nrow] = vals[k];
+      in[sp->row[k] + j * nrow] = true;
     }
+  noise_.clear();  // the caller's differences carry no estimate
+  check_matrix(what, J, in, fd, where);
+}
+
+// J (dense, column-major) against finite differences fd[i][j], each entry to
+// 1e-5 of itself plus 1e-7 of the largest entry of its row.
+void Checker::check_matrix(const std::string &what, const std::vector<double> &J,
+                           const std::vector<bool> &in_pattern,
+                           const std::vector<std::vector<double>> &fd, const std::string &where) const {
+  size_t nrow = fd.size(), ncol = fd.empty() ? 0 : fd[0].size();
   for (size_t i = 0; i < nrow; ++i) {
     double rowmax = 0;
-    for (size_t j = 0; j < ncol; ++j) rowmax = std::max({rowmax, std::fabs(fd[i][j]), std::fabs(J[i][j])});
+    for (size_t j = 0; j < ncol; ++j) rowmax = std::max({rowmax, std::fabs(fd[i][j]), std::fabs(J[i + j * nrow])});
     for (size_t j = 0; j < ncol; ++j) {
-      double err = std::fabs(J[i][j] - fd[i][j]);
-      if (err <= 1e-5 * std::fabs(fd[i][j]) + 1e-7 * rowmax) continue;
+      double got = J[i + j * nrow], err = std::fabs(got - fd[i][j]);
+      double noise = noise_.empty() ? 0.0 : noise_[i][j];
+      if (err <= 1e-5 * std::fabs(fd[i][j]) + 1e-7 * rowmax + noise) continue;
       std::ostringstream s;
       s.precision(10);
       s << "verification failed: " << what << " (" << i << ", " << j << ")"
-        << (in[i][j] ? "" : ", outside the sparsity pattern,") << " " << where << ": emitted "
-        << J[i][j] << ", finite differences " << fd[i][j];
+        << (in_pattern.empty() || in_pattern[i + j * nrow] ? "" : ", outside the sparsity pattern,")
+        << " " << where << ": emitted " << got << ", finite differences " << fd[i][j];
       throw Error(s.str());
     }
   }
+}
+
+// Central differences of f (returning n values) over the entries of z, and
+// in noise_ their rounding error, 100 eps max(|f|) / h per entry (a parameter
+// whose default is 0 gets a small step next to a large output).
+std::vector<std::vector<double>> Checker::differences(
+    size_t n, std::vector<double> z, double floor,
+    const std::function<std::vector<double>(const std::vector<double> &)> &f) const {
+  std::vector<std::vector<double>> fd(n, std::vector<double>(z.size()));
+  noise_.assign(n, std::vector<double>(z.size(), 0.0));
+  for (size_t j = 0; j < z.size(); ++j) {
+    double z0 = z[j], h = 6e-6 * std::max(floor, std::fabs(z0));
+    z[j] = z0 + h;
+    std::vector<double> a = f(z);
+    z[j] = z0 - h;
+    std::vector<double> b = f(z);
+    z[j] = z0;
+    for (size_t i = 0; i < n; ++i) {
+      fd[i][j] = (a[i] - b[i]) / (2 * h);
+      noise_[i][j] = 100 * 2.2e-16 * std::max(std::fabs(a[i]), std::fabs(b[i])) / h;
+    }
+  }
+  return fd;
 }
 
 void Checker::check_point(double t, const std::vector<double> &x) {
@@ -306,6 +350,69 @@ void Checker::check_point(double t, const std::vector<double> &x) {
     for (int i = 0; i < nq_; ++i) fdK[i][j] = (gp[i] - gm[i]) / (2 * h);
   }
   check_jacobian("stiffness", d_->stiff_sparsity, K, fdK, where);
+  check_sensitivities(t, x, xd, where);
+}
+
+// outputs_jac and static_jac_p against central differences of the emitted
+// outputs (x, then q'' through xdot, then the fitted parameters with w
+// recomputed) and of the static residual.
+void Checker::check_sensitivities(double t, const std::vector<double> &x, const std::vector<double> &xd,
+                                  const std::string &where) {
+  int ny = d_->ny, nf = d_->nfit;
+  if (ny > 0) {
+    std::vector<double> Jx(ny * nx_), Ja(ny * nq_), Jp(std::max(1, ny * nf));
+    d_->outputs_jac(t, x.data(), xd.data(), p_.data(), w_.data(), Jx.data(), Ja.data(), Jp.data());
+    auto y_of = [&](const std::vector<double> &xx, const std::vector<double> &xdd,
+                    const std::vector<double> &pp, const std::vector<double> &ww) {
+      std::vector<double> y(ny);
+      d_->outputs(t, xx.data(), xdd.data(), pp.data(), ww.data(), y.data());
+      return y;
+    };
+    check_matrix("outputs_jac dy/dx", Jx, {},
+                 differences(ny, x, 1.0, [&](const std::vector<double> &z) { return y_of(z, xd, p_, w_); }),
+                 where);
+    std::vector<double> qdd(xd.begin() + nq_, xd.end());
+    check_matrix("outputs_jac dy/dq''", Ja, {},
+                 differences(ny, qdd, 1.0,
+                             [&](const std::vector<double> &z) {
+                               std::vector<double> xdd = xd;
+                               std::copy(z.begin(), z.end(), xdd.begin() + nq_);
+                               return y_of(x, xdd, p_, w_);
+                             }),
+                 where);
+    if (nf > 0) {
+      std::vector<double> pf;
+      for (int c = 0; c < nf; ++c) pf.push_back(p_[d_->fit_params[c]]);
+      auto with = [&](const std::vector<double> &z) {
+        std::vector<double> pp = p_;
+        for (int c = 0; c < nf; ++c) pp[d_->fit_params[c]] = z[c];
+        return pp;
+      };
+      Jp.resize(ny * nf);
+      check_matrix("outputs_jac dy/dp", Jp, {},
+                   differences(ny, pf, 1e-3,
+                               [&](const std::vector<double> &z) {
+                                 std::vector<double> pp = with(z);
+                                 return y_of(x, xd, pp, work(pp));
+                               }),
+                   where);
+    }
+  }
+  if (nf > 0) {
+    std::vector<double> q(x.begin(), x.begin() + nq_), G(nq_ * nf), pf;
+    for (int c = 0; c < nf; ++c) pf.push_back(p_[d_->fit_params[c]]);
+    d_->static_jac_p(t, q.data(), p_.data(), w_.data(), G.data());
+    check_matrix("static_jac_p", G, {},
+                 differences(nq_, pf, 1e-3,
+                             [&](const std::vector<double> &z) {
+                               std::vector<double> pp = p_, g(nq_);
+                               for (int c = 0; c < nf; ++c) pp[d_->fit_params[c]] = z[c];
+                               std::vector<double> ww = work(pp);
+                               d_->static_residual(t, q.data(), pp.data(), ww.data(), g.data(), nullptr);
+                               return g;
+                             }),
+                 where);
+  }
 }
 
 std::string Checker::run(int points) {
@@ -328,8 +435,9 @@ std::string Checker::run(int points) {
     for (double &v : x) v = 0.05 * u(rng);
     check_point(ut(rng) * t_end, x);
   }
-  return "verified rhs, outputs and static residual against GiNaC, jac_x" +
-         std::string(d_->nfit ? ", jac_p" : "") + " and stiffness against finite differences at " +
+  return "verified rhs, mass, outputs and static residual against GiNaC; jac_x" +
+         std::string(d_->nfit ? ", jac_p, static_jac_p" : "") +
+         ", outputs_jac and stiffness against finite differences at " +
          std::to_string(points) + " random points";
 }
 

@@ -30,7 +30,7 @@
 extern "C" {
 #endif
 
-#define TTB_MODEL_ABI 2 /* bumped whenever this struct changes */
+#define TTB_MODEL_ABI 3 /* bumped whenever this struct changes */
 
 typedef struct ttb_sparsity {
   int nrow, ncol;
@@ -97,6 +97,15 @@ typedef struct ttb_model {
   /* y = outputs; xdot = F(t, x) as returned by rhs (outputs may use q''). */
   int (*outputs)(double t, const double *x, const double *xdot, const double *p,
                  const double *w, double *y);
+  /* Output sensitivities, dense column-major, each NULL when not wanted:
+     Jx = dy/dx (ny x nx), Ja = dy/dq'' (ny x nq), Jp = dy/dp_fit (ny x nfit);
+     the total derivative of an output along a trajectory is
+     Jx dx + Ja dq'' + Jp dp. */
+  int (*outputs_jac)(double t, const double *x, const double *xdot, const double *p,
+                     const double *w, double *Jx, double *Ja, double *Jp);
+  /* G = dg/dp_fit of the static residual, dense nq x nfit, column-major;
+     NULL when no parameter is marked fit. */
+  int (*static_jac_p)(double t, const double *q, const double *p, const double *w, double *G);
   /* M = the mass matrix at (t, q), dense nq x nq, column-major. */
   int (*mass)(double t, const double *q, const double *p, const double *w, double *M);
   /* r = the derived quantities (report() in the model file); NULL when none. */
