@@ -8,32 +8,50 @@ set_target_properties(ttb_study PROPERTIES C_EXTENSIONS OFF)
 target_include_directories(ttb_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ttb_study PUBLIC libttb Threads::Threads)
 
-# ttb_example(NAME FILE...): the program NAME from NAME.c with the shipped
-# models, and its test example_NAME: run into a fresh out/NAME, it must exit 0
-# and write every FILE there, non-empty. Model files it generates are cached
-# in the build directory.
+# ttb_example(NAME [TEST T] FILE...): the program NAME from NAME.c with the
+# shipped models, and its test example_T (T defaults to NAME): run into a fresh
+# out/T, it must exit 0 and write every FILE there, non-empty. Model files it
+# generates are cached in the build directory.
 function(ttb_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 ex "" "TEST" "")
+  if(NOT ex_TEST)
+    set(ex_TEST ${name})
+  endif()
   add_executable(${name} ${name}.c)
   set_target_properties(${name} PROPERTIES C_EXTENSIONS OFF)
   target_link_libraries(${name} PRIVATE ttb_study ttb_shipped)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/generated)
-  add_test(NAME example_${name}
+  add_test(NAME example_${ex_TEST}
     COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache
       sh -c "prog=$0 dir=$1 && shift && rm -rf \"$dir\" && \"$prog\" \"$dir\" && cd \"$dir\" && for f; do test -s \"$f\" || { echo \"missing $dir/$f\"; exit 1; }; done"
-      $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/out/${name} ${ARGN})
+      $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/out/${ex_TEST} ${ex_UNPARSED_ARGUMENTS})
 endfunction()
 
 ttb_example(three_mass_fig3 fig3.csv)
 
-set(fig_csvs "")
-foreach(f 4 5 6 7 8)
-  foreach(p a b c d)
-    list(APPEND fig_csvs fig${f}${p}.csv)
-  endforeach()
-endforeach()
-ttb_example(ttbi_study ${fig_csvs} summary.csv published_vs_computed.csv)
-target_compile_definitions(ttbi_study PRIVATE
+# The Figs. 4-8 sweep and its writers (ttbi_sweep.h): the default study writes
+# every figure, fig4_car_displacement .. fig8_bridge_daf one each.
+add_library(ttbi_sweep STATIC ttbi_sweep.c)
+set_target_properties(ttbi_sweep PROPERTIES C_EXTENSIONS OFF)
+target_include_directories(ttbi_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_SOURCE_DIR}/generated)
+target_link_libraries(ttbi_sweep PUBLIC ttb_study ttb_shipped)
+target_compile_definitions(ttbi_sweep PRIVATE
   "PUBLISHED_CSV=\"${CMAKE_CURRENT_SOURCE_DIR}/data/published-responses.csv\"")
+
+set(all_csvs "")
+foreach(fig 4_car_displacement 5_car_acceleration 6_car_pitch 7_car_roll 8_bridge_daf)
+  string(REGEX MATCH "^[0-9]" n ${fig})
+  set(fig_csvs "")
+  foreach(p a b c d)
+    list(APPEND fig_csvs fig${n}${p}.csv)
+  endforeach()
+  list(APPEND all_csvs ${fig_csvs})
+  ttb_example(fig${fig} TEST fig${n} ${fig_csvs} fig${n}_published.csv)
+  target_link_libraries(fig${fig} PRIVATE ttbi_sweep)
+endforeach()
+ttb_example(ttbi_study ${all_csvs} summary.csv published_vs_computed.csv)
+target_link_libraries(ttbi_study PRIVATE ttbi_sweep)
 
 ttb_example(table5 table5.csv)
 

@@ -1,0 +1,331 @@
+/* ttbi_sweep.c: the Figs. 4-8 sweep of ttbi, its figures, summary and published table. */
+#define _POSIX_C_SOURCE 200809L
+#include "ttbi_sweep.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "published.h"
+#include "study.h"
+#include "ttb_csv.h"
+#include "ttb_figure.h"
+#include "ttb_fs.h"
+#include "ttb_summary.h"
+#include "ttbi.h"
+
+#ifndef PUBLISHED_CSV
+#define PUBLISHED_CSV "examples/data/published-responses.csv"
+#endif
+
+#define NSPEED 4
+#define NFIELD 5
+#define NCASE (NSPEED * NFIELD)
+#define DT 1e-4         /* the paper's RK4 step [s] */
+#define PLOT_ROWS 2000  /* about this many rows per curve in the figures and panel CSVs */
+
+static const double speed_factor[NSPEED] = {0.1, 0.25, 0.5, 1.0};
+static const double field[NFIELD] = {0, 5, 10, 20, 30};
+
+/* The recorded outputs; x1_over_L is the horizontal axis of every figure. */
+enum { DISP, ACC, PITCH, ROLL, DAF, X1L, NOUT };
+static const char *const out_names[NOUT] = {"car_disp", "car_acc", "car_pitch", "car_roll",
+                                            "daf_signed_right", "x1_over_L"};
+
+/* A scalar of a crossing as named in published-responses.csv: the RMS (1) or
+   max |.| (0) of the figure's output. */
+typedef struct quantity {
+  const char *name;
+  int rms;
+} quantity;
+
+typedef struct figure {
+  int number, col;            /* col: the output plotted */
+  const char *what, *ylabel;  /* the ylabel carries the unit */
+  const char *legend;         /* NULL, or the name of max |.| shown in each curve's label */
+  quantity q[2];
+  int nq;
+} figure;
+
+static const figure figures[] = {
+    {4, DISP, "vertical displacement of the car body", "car body vertical displacement [m]",
+     NULL, {{"body_disp_max", 0}}, 1},
+    {5, ACC, "vertical acceleration of the car body", "car body vertical acceleration [m/s²]",
+     NULL, {{"body_acc_rms", 1}, {"body_acc_max", 0}}, 2},
+    {6, PITCH, "pitch of the car body", "car body pitch [rad]", NULL, {{"body_pitch_max", 0}}, 1},
+    {7, ROLL, "roll of the car body", "car body roll [rad]", NULL, {{"body_roll_max", 0}}, 1},
+    {8, DAF, "midspan deflection of the right bridge beam over its static value",
+     "w_b(L/2, t) / w_st, right beam [-]", "DAF", {{"daf", 0}}, 1},
+};
+#define NFIG ((int)(sizeof figures / sizeof figures[0]))
+
+typedef struct crossing {
+  ttb_summary_stat stat[NOUT]; /* over every step */
+  ttb_record plot;             /* thinned to about PLOT_ROWS rows */
+} crossing;
+
+typedef struct sweep {
+  double v_cr;
+  int cols[NOUT];
+  const char *units[NOUT];
+  crossing c[NCASE]; /* case i: speed i / NFIELD, field i % NFIELD */
+} sweep;
+
+static double value_of(const crossing *c, const figure *f, const quantity *q) {
+  return q->rms ? c->stat[f->col].rms : c->stat[f->col].max_abs;
+}
+
+/* Crossing i of the sweep (a study_job). */
+static int run_case(void *ctx, int i, ttb_error *err) {
+  sweep *s = ctx;
+  static const char *const names[2] = {"v", "H_m"};
+  double values[2];
+  study_problem pb;
+  ttb_recorder r;
+  int rc;
+  values[0] = speed_factor[i / NFIELD] * s->v_cr;
+  values[1] = field[i % NFIELD];
+  if ((rc = study_problem_init(&pb, &ttbi_model, names, values, 2, 1, err))) return rc;
+  if ((rc = study_crossing(&pb, DT, s->cols, NOUT, &r, err)) == 0) {
+    ttb_summary_compute(&r.rec, s->c[i].stat);
+    rc = study_thin(&r.rec, r.rec.nrow / PLOT_ROWS, out_names, s->units, &s->c[i].plot, err);
+    ttb_recorder_free(&r);
+  }
+  study_problem_free(&pb);
+  if (rc) {
+    char msg[TTB_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    ttb_fail(err, rc, "v = %g v_cr, H_m = %g: %s", speed_factor[i / NFIELD], field[i % NFIELD],
+             msg);
+  }
+  return rc;
+}
+
+/* Panel (speed k) of figure f as CSV: t, x1_over_L, one column per H_m. */
+static int write_panel_csv(const char *dir, const sweep *s, const figure *f, int k,
+                           ttb_error *err) {
+  const ttb_record *first = &s->c[k * NFIELD].plot;
+  char names[NFIELD + 1][48], path[4096];
+  const char *name_ptr[NFIELD + 1], *unit_ptr[NFIELD + 1];
+  double row[NFIELD + 1];
+  ttb_record rec;
+  long i;
+  int j, rc;
+  name_ptr[0] = out_names[X1L];
+  unit_ptr[0] = s->units[X1L];
+  for (j = 0; j < NFIELD; j++) {
+    snprintf(names[j + 1], sizeof names[j + 1], "%s_Hm%g", out_names[f->col], field[j]);
+    name_ptr[j + 1] = names[j + 1];
+    unit_ptr[j + 1] = s->units[f->col];
+    if (s->c[k * NFIELD + j].plot.nrow != first->nrow)
+      return ttb_fail(err, TTB_EINVAL, "v = %g v_cr: crossings with different output times",
+                      speed_factor[k]);
+  }
+  if ((rc = ttb_record_init(&rec, NFIELD + 1, name_ptr, unit_ptr, first->nrow, err))) return rc;
+  for (i = 0; i < first->nrow && rc == 0; i++) {
+    row[0] = TTB_RECORD_AT(first, i, X1L);
+    for (j = 0; j < NFIELD; j++) row[j + 1] = TTB_RECORD_AT(&s->c[k * NFIELD + j].plot, i, f->col);
+    rc = ttb_record_append(&rec, TTB_RECORD_AT(first, i, -1), row, err);
+  }
+  snprintf(path, sizeof path, "%s/fig%d%c.csv", dir, f->number, 'a' + k);
+  if (rc == 0) rc = ttb_csv_write(path, &rec, err);
+  ttb_record_free(&rec);
+  return rc;
+}
+
+/* Figure f as PNG: 2 x 2 panels (the speeds), one curve per H_m. */
+static int write_png(const char *dir, const sweep *s, const figure *f, ttb_error *err) {
+  ttb_curve curves[NSPEED][NFIELD];
+  ttb_panel panels[NSPEED];
+  char labels[NSPEED][NFIELD][48], titles[NSPEED][64], title[160], path[4096];
+  int k, j;
+  for (k = 0; k < NSPEED; k++) {
+    for (j = 0; j < NFIELD; j++) {
+      const crossing *c = &s->c[k * NFIELD + j];
+      ttb_curve *cv = &curves[k][j];
+      if (f->legend)
+        snprintf(labels[k][j], sizeof labels[k][j], "H_m = %g (%s %.2f)", field[j], f->legend,
+                 c->stat[f->col].max_abs);
+      else
+        snprintf(labels[k][j], sizeof labels[k][j], "H_m = %g", field[j]);
+      cv->label = labels[k][j];
+      cv->x = &TTB_RECORD_AT(&c->plot, 0, X1L);
+      cv->y = &TTB_RECORD_AT(&c->plot, 0, f->col);
+      cv->n = c->plot.nrow;
+      cv->stride = c->plot.ncol + 1;
+    }
+    snprintf(titles[k], sizeof titles[k], "(%c) v = %g v_cr = %.2f m/s", 'a' + k,
+             speed_factor[k], speed_factor[k] * s->v_cr);
+    panels[k].title = titles[k];
+    panels[k].xlabel = "x₁(t)/L";
+    panels[k].ylabel = f->ylabel;
+    panels[k].curves = curves[k];
+    panels[k].ncurves = NFIELD;
+  }
+  snprintf(title, sizeof title, "Fig. %d: %s, L = 50 m, v_cr = %.2f m/s (reconstructed "
+           "parameters)", f->number, f->what, s->v_cr);
+  snprintf(path, sizeof path, "%s/fig%d.png", dir, f->number);
+  return ttb_figure(path, panels, NSPEED, 2, title, err);
+}
+
+/* Figure f: its panel CSVs and its PNG (without gnuplot, a warning). */
+static int write_figure(const char *dir, const sweep *s, const figure *f, ttb_error *err) {
+  int k, rc;
+  for (k = 0; k < NSPEED; k++)
+    if ((rc = write_panel_csv(dir, s, f, k, err))) return rc;
+  rc = write_png(dir, s, f, err);
+  if (rc == TTB_ENOGNUPLOT) {
+    fprintf(stderr, "warning: %s\n", err->msg);
+    rc = 0;
+  }
+  return rc;
+}
+
+/* The summary file and its table: the scalars of figs[0..nfig) for every crossing. */
+static int write_summary(const char *path, const sweep *s, const figure *figs, int nfig,
+                         ttb_error *err) {
+  ttb_atomic a;
+  int i, f, q, rc;
+  if ((rc = ttb_atomic_open(&a, path, err))) return rc;
+  fputs("speed_factor,v [m/s],hm", a.fp);
+  printf("\n%-6s %5s", "v/v_cr", "H_m");
+  for (f = 0; f < nfig; f++)
+    for (q = 0; q < figs[f].nq; q++) {
+      fprintf(a.fp, ",%s [%s]", figs[f].q[q].name, s->units[figs[f].col]);
+      printf(" %14s", figs[f].q[q].name);
+    }
+  fputc('\n', a.fp);
+  printf("\n");
+  for (i = 0; i < NCASE; i++) {
+    fprintf(a.fp, "%g,%.10g,%g", speed_factor[i / NFIELD], speed_factor[i / NFIELD] * s->v_cr,
+            field[i % NFIELD]);
+    printf("%-6g %5g", speed_factor[i / NFIELD], field[i % NFIELD]);
+    for (f = 0; f < nfig; f++)
+      for (q = 0; q < figs[f].nq; q++) {
+        fprintf(a.fp, ",%.10g", value_of(&s->c[i], &figs[f], &figs[f].q[q]));
+        printf(" %14.4e", value_of(&s->c[i], &figs[f], &figs[f].q[q]));
+      }
+    fputc('\n', a.fp);
+    printf("\n");
+  }
+  return ttb_atomic_commit(&a, err);
+}
+
+/* The crossing, figure (of figs[0..nfig)) and quantity a published row refers
+   to, or -1 (not in this study). */
+static int match(const published_row *r, const figure *figs, int nfig, const figure **f,
+                 const quantity **q) {
+  int k, j, i, fig = atoi(r->figure);
+  if (r->irregular) return -1;
+  for (*f = NULL, i = 0; i < nfig; i++)
+    if (figs[i].number == fig) *f = &figs[i];
+  if (!*f) return -1;
+  for (*q = NULL, i = 0; i < (*f)->nq; i++)
+    if (strcmp((*f)->q[i].name, r->quantity) == 0) *q = &(*f)->q[i];
+  if (!*q) return -1;
+  for (k = 0; k < NSPEED; k++)
+    for (j = 0; j < NFIELD; j++)
+      if (fabs(r->speed_factor - speed_factor[k]) < 1e-9 && r->hm == field[j])
+        return k * NFIELD + j;
+  return -1;
+}
+
+/* The published-vs-computed file for figs[0..nfig) and its table. */
+static int write_comparison(const char *path, const sweep *s, const figure *figs, int nfig,
+                            const char *csv, ttb_error *err) {
+  published_row *rows;
+  const figure *f;
+  const quantity *q;
+  ttb_atomic a;
+  int n, i, c, used = 0, rc;
+  if ((rc = published_read(csv, &rows, &n, err))) return rc;
+  if ((rc = ttb_atomic_open(&a, path, err))) {
+    free(rows);
+    return rc;
+  }
+  fputs("figure,quantity,speed_factor,hm,unit,published,computed,ratio\n", a.fp);
+  printf("\npublished (paper, Section 4.2) vs computed (reconstructed parameters, not tuned)\n");
+  printf("%-4s %-15s %6s %5s %12s %12s %8s %s\n", "fig", "quantity", "v/v_cr", "H_m",
+         "published", "computed", "ratio", "unit");
+  for (i = 0; i < n; i++) {
+    double ours;
+    if ((c = match(&rows[i], figs, nfig, &f, &q)) < 0) continue;
+    ours = value_of(&s->c[c], f, q);
+    fprintf(a.fp, "%s,%s,%g,%g,%s,%.10g,%.10g,%.6g\n", rows[i].figure, rows[i].quantity,
+            rows[i].speed_factor, rows[i].hm, rows[i].unit, rows[i].value, ours,
+            ours / rows[i].value);
+    printf("%-4s %-15s %6g %5g %12.4e %12.4e %8.3f %s\n", rows[i].figure, rows[i].quantity,
+           rows[i].speed_factor, rows[i].hm, rows[i].value, ours, ours / rows[i].value,
+           rows[i].unit);
+    used++;
+  }
+  printf("%d of %d published rows compared; the others are of other figures or need track "
+         "irregularity or a speed sweep (later studies)\n", used, n);
+  free(rows);
+  return ttb_atomic_commit(&a, err);
+}
+
+/* Output columns, units and v_cr; then the 20 crossings on every core. */
+static int run_sweep(sweep *s, ttb_error *err) {
+  study_problem pb;
+  double t0;
+  int k, rc, threads = study_cores();
+  for (k = 0; k < NOUT; k++) {
+    if ((s->cols[k] = study_index(&ttbi_model, 'y', out_names[k], err)) < 0) return s->cols[k];
+    s->units[k] = ttbi_model.output_units[s->cols[k]];
+  }
+  if ((rc = study_problem_init(&pb, &ttbi_model, NULL, NULL, 0, 0, err))) return rc;
+  rc = study_report(&pb, "vcr_R2", &s->v_cr, err); /* the defaults have H_m = 0 */
+  study_problem_free(&pb);
+  if (rc) return rc;
+  printf("ttbi: %d crossings (v = 0.1, 0.25, 0.5, 1 v_cr; H_m = 0, 5, 10, 20, 30), "
+         "v_cr = vcr_R2 = %.4f m/s, RK4 dt = %g s, x1/L from 0 to 2, %d threads\n",
+         NCASE, s->v_cr, DT, threads);
+  printf("parameters: the spec's reconstruction (shared/spec/ttbi-model.md), not fitted to "
+         "the paper\n");
+  t0 = study_now();
+  if ((rc = study_parallel(run_case, s, NCASE, threads, err)) == 0)
+    printf("sweep: %.2f s wall time\n", study_now() - t0);
+  return rc;
+}
+
+/* dir/name into path (of size 4096). */
+static const char *join(char *path, const char *dir, const char *name) {
+  snprintf(path, 4096, "%s/%s", dir, name);
+  return path;
+}
+
+int ttbi_sweep_main(const ttbi_sweep_study *st, int argc, char **argv) {
+  const char *dir = argc > 1 ? argv[1] : st->dir;
+  const figure *figs = &figures[st->first - figures[0].number];
+  static sweep s;
+  char path[4096];
+  ttb_error err;
+  int f, i, rc;
+
+  ttb_error_clear(&err);
+  if (st->first < figures[0].number || st->nfig < 1 ||
+      st->first - figures[0].number + st->nfig > NFIG) {
+    rc = ttb_fail(&err, TTB_EINVAL, "figures %d to %d: only 4 to 8 come from this sweep",
+                  st->first, st->first + st->nfig - 1);
+    goto done;
+  }
+  if ((rc = run_sweep(&s, &err)) || (rc = ttb_mkdirs(dir, &err))) goto done;
+  for (f = 0; f < st->nfig; f++)
+    if ((rc = write_figure(dir, &s, &figs[f], &err))) goto done;
+  if ((st->summary && (rc = write_summary(join(path, dir, st->summary), &s, figs, st->nfig,
+                                          &err))) ||
+      (rc = write_comparison(join(path, dir, st->table), &s, figs, st->nfig,
+                             argc > 2 ? argv[2] : PUBLISHED_CSV, &err)))
+    goto done;
+  printf("\nresults in %s/: fig%d.png", dir, figs[0].number);
+  if (st->nfig > 1) printf(" .. fig%d.png", figs[st->nfig - 1].number);
+  printf(", fig%da.csv .. fig%dd.csv", figs[0].number, figs[st->nfig - 1].number);
+  if (st->summary) printf(", %s", st->summary);
+  printf(", %s\n", st->table);
+done:
+  if (rc) fprintf(stderr, "%s: %s\n", st->name, err.msg);
+  for (i = 0; i < NCASE; i++) ttb_record_free(&s.c[i].plot);
+  return rc ? 1 : 0;
+}
