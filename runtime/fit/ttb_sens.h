@@ -13,16 +13,13 @@
  * the result is the exact derivative of the discrete solution; with dopri5 the
  * sensitivities take part in the error control.
  *
- * What the generator does not emit is differenced centrally, with step
- * h_k = 1e-6 |p_k| (1e-6 when p_k = 0) and the work array precomputed at
- * p +- h_k e_k:
+ * Everything else is exact too, from the generated derivatives (no finite
+ * differences; ttb_fit_check_gradient differences whole runs as a cross-check):
  *  - the initial sensitivity of the static equilibrium, dq0/dp = -K^-1 dg/dp,
- *    K from static_residual, dg/dp by central differences of static_residual
- *    in p (dq0'/dp = 0);
- *  - output sensitivities dy/dp_k = dy/dx S_k + dy/dx' S_k' + dy/dp_k, as one
- *    central difference of `outputs` along (S_k, S_k', e_k) per parameter:
- *    2 nf output calls per sample, no integration (exact for outputs linear
- *    in x, x' and p up to rounding).
+ *    K from static_residual and dg/dp from static_jac_p (dq0'/dp = 0);
+ *  - output sensitivities dy/dp_k = Jx S_k + Ja dq''/dp_k + Jp e_k with Jx,
+ *    Ja, Jp from outputs_jac and dq''/dp_k the lower half of S_k', which the
+ *    augmented rhs computes: it is read from the Xdot handed to the outputs.
  */
 #ifndef TTB_SENS_H
 #define TTB_SENS_H
@@ -40,7 +37,7 @@ typedef struct ttb_sens ttb_sens;
 int ttb_sens_alloc(ttb_sens **s, const ttb_model *m, int nf, const int *cols, ttb_error *err);
 void ttb_sens_free(ttb_sens *s);
 
-/* Sets the parameters p (np values, copied) and precomputes the work arrays;
+/* Sets the parameters p (np values, copied) and precomputes the work array;
    with_sens = 0 integrates the state alone. */
 int ttb_sens_set_params(ttb_sens *s, const double *p, int with_sens, ttb_error *err);
 
@@ -50,12 +47,13 @@ const ttb_model *ttb_sens_system(const ttb_sens *s);
 const double *ttb_sens_p(const ttb_sens *s);
 const double *ttb_sens_w(const ttb_sens *s);
 
-/* X0 of the system: the static equilibrium at t0 (or rest) and, with
-   sensitivities, its derivative as described above. */
+/* X0 of the system: the static equilibrium at t0 (or rest, sensitivities 0)
+   and, with sensitivities, its derivative as described above. */
 int ttb_sens_initial_state(ttb_sens *s, double t0, int from_rest, double *X0, ttb_error *err);
 
-/* y = outputs at (t, X) of the system, Xdot its derivative there; with
-   sensitivities and dy != NULL also dy[i + k ny] = dy_i/dp_k. */
+/* y = outputs at (t, X) of the system, Xdot = its rhs there (as the
+   integrator passes it to its callback); with sensitivities and dy != NULL
+   also dy[i + k ny] = dy_i/dp_k. */
 int ttb_sens_outputs(ttb_sens *s, double t, const double *X, const double *Xdot, double *y,
                      double *dy, ttb_error *err);
 
