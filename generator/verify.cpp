@@ -98,6 +98,17 @@ class Checker {
       const std::function<std::vector<double>(const std::vector<double> &)> &f) const;
   void check_sensitivities(double t, const std::vector<double> &x, const std::vector<double> &xd,
                            const std::string &where);
+  // The fitted parameters' values, and p_ with them replaced by z.
+  std::vector<double> fitted() const {
+    std::vector<double> z;
+    for (int c = 0; c < d_->nfit; ++c) z.push_back(p_[d_->fit_params[c]]);
+    return z;
+  }
+  std::vector<double> with_fitted(const std::vector<double> &z) const {
+    std::vector<double> p = p_;
+    for (int c = 0; c < d_->nfit; ++c) p[d_->fit_params[c]] = z[c];
+    return p;
+  }
   std::string state_name(int i) const {
     return i < nq_ ? d_->coord_names[i] : std::string("d/dt ") + d_->coord_names[i - nq_];
   }
@@ -205,7 +216,6 @@ void Checker::check_jacobian(const std::string &what, const ttb_sparsity *sp,
       J[sp->row[k] + j * nrow] = vals[k];
       in[sp->row[k] + j * nrow] = true;
     }
-  noise_.clear();  // the caller's differences carry no estimate
   check_matrix(what, J, in, fd, where);
 }
 
@@ -297,40 +307,19 @@ void Checker::check_point(double t, const std::vector<double> &x) {
   y.resize(d_->ny);
   check_close("outputs", y, y_ref, 1e-9, where);
 
-  // jac_x against central differences of rhs
+  // jac_x and jac_p against central differences of rhs
   std::vector<double> jac(d_->jac_x_sparsity->colind[nx_]);
   d_->jac_x(t, x.data(), p_.data(), w_.data(), nullptr, jac.data());
-  std::vector<std::vector<double>> fd(nx_, std::vector<double>(nx_));
-  for (int j = 0; j < nx_; ++j) {
-    std::vector<double> xp = x, xm = x;
-    double h = 6e-6 * std::max(1.0, std::fabs(x[j]));
-    xp[j] += h;
-    xm[j] -= h;
-    std::vector<double> a = rhs(t, xp), b = rhs(t, xm);
-    for (int i = 0; i < nx_; ++i) fd[i][j] = (a[i] - b[i]) / (2 * h);
-  }
-  check_jacobian("jac_x", d_->jac_x_sparsity, jac, fd, where);
-
-  // jac_p against central differences over the fitted parameters
+  check_jacobian("jac_x", d_->jac_x_sparsity, jac,
+                 differences(nx_, x, 1.0, [&](const std::vector<double> &z) { return rhs(t, z); }),
+                 where);
   if (d_->nfit > 0) {
     std::vector<double> jp(nx_ * d_->nfit);
     d_->jac_p(t, x.data(), p_.data(), w_.data(), jp.data());
-    for (int c = 0; c < d_->nfit; ++c) {
-      int k = d_->fit_params[c];
-      std::vector<double> pp = p_, pm = p_;
-      double h = 6e-6 * std::max(1e-3, std::fabs(p_[k]));
-      pp[k] += h;
-      pm[k] -= h;
-      std::vector<double> a = rhs_p(t, x, pp), b = rhs_p(t, x, pm);
-      for (int i = 0; i < nx_; ++i) {
-        double want_i = (a[i] - b[i]) / (2 * h), got = jp[i + c * nx_];
-        double scale = std::fabs(want_i) + std::fabs(got);
-        if (std::fabs(got - want_i) > 1e-5 * scale + 1e-9 * (std::fabs(xd[i]) + 1e-30) / std::max(1e-3, std::fabs(p_[k])))
-          throw Error("verification failed: jac_p (" + std::to_string(i) + ", " + d_->param_names[k] +
-                      ") " + where + ": emitted " + std::to_string(got) + ", finite differences " +
-                      std::to_string(want_i));
-      }
-    }
+    check_matrix("jac_p", jp, {},
+                 differences(nx_, fitted(), 1e-3,
+                             [&](const std::vector<double> &z) { return rhs_p(t, x, with_fitted(z)); }),
+                 where);
   }
 
   // static residual and its Jacobian
@@ -339,16 +328,11 @@ void Checker::check_point(double t, const std::vector<double> &x) {
   std::vector<double> g_ref;
   for (int i = 0; i < nq_; ++i) g_ref.push_back(value_of(eq_.g[i], at));
   check_close("static_residual", g, g_ref, 1e-9, where);
-  std::vector<std::vector<double>> fdK(nq_, std::vector<double>(nq_));
-  for (int j = 0; j < nq_; ++j) {
-    std::vector<double> qp = q, qm = q, gp(nq_), gm(nq_);
-    double h = 6e-6 * std::max(1.0, std::fabs(q[j]));
-    qp[j] += h;
-    qm[j] -= h;
-    d_->static_residual(t, qp.data(), p_.data(), w_.data(), gp.data(), nullptr);
-    d_->static_residual(t, qm.data(), p_.data(), w_.data(), gm.data(), nullptr);
-    for (int i = 0; i < nq_; ++i) fdK[i][j] = (gp[i] - gm[i]) / (2 * h);
-  }
+  auto fdK = differences(nq_, q, 1.0, [&](const std::vector<double> &z) {
+    std::vector<double> gz(nq_);
+    d_->static_residual(t, z.data(), p_.data(), w_.data(), gz.data(), nullptr);
+    return gz;
+  });
   check_jacobian("stiffness", d_->stiff_sparsity, K, fdK, where);
   check_sensitivities(t, x, xd, where);
 }
@@ -381,32 +365,23 @@ void Checker::check_sensitivities(double t, const std::vector<double> &x, const 
                              }),
                  where);
     if (nf > 0) {
-      std::vector<double> pf;
-      for (int c = 0; c < nf; ++c) pf.push_back(p_[d_->fit_params[c]]);
-      auto with = [&](const std::vector<double> &z) {
-        std::vector<double> pp = p_;
-        for (int c = 0; c < nf; ++c) pp[d_->fit_params[c]] = z[c];
-        return pp;
-      };
       Jp.resize(ny * nf);
       check_matrix("outputs_jac dy/dp", Jp, {},
-                   differences(ny, pf, 1e-3,
+                   differences(ny, fitted(), 1e-3,
                                [&](const std::vector<double> &z) {
-                                 std::vector<double> pp = with(z);
+                                 std::vector<double> pp = with_fitted(z);
                                  return y_of(x, xd, pp, work(pp));
                                }),
                    where);
     }
   }
   if (nf > 0) {
-    std::vector<double> q(x.begin(), x.begin() + nq_), G(nq_ * nf), pf;
-    for (int c = 0; c < nf; ++c) pf.push_back(p_[d_->fit_params[c]]);
+    std::vector<double> q(x.begin(), x.begin() + nq_), G(nq_ * nf);
     d_->static_jac_p(t, q.data(), p_.data(), w_.data(), G.data());
     check_matrix("static_jac_p", G, {},
-                 differences(nq_, pf, 1e-3,
+                 differences(nq_, fitted(), 1e-3,
                              [&](const std::vector<double> &z) {
-                               std::vector<double> pp = p_, g(nq_);
-                               for (int c = 0; c < nf; ++c) pp[d_->fit_params[c]] = z[c];
+                               std::vector<double> pp = with_fitted(z), g(nq_);
                                std::vector<double> ww = work(pp);
                                d_->static_residual(t, q.data(), pp.data(), ww.data(), g.data(), nullptr);
                                return g;
