@@ -29,7 +29,6 @@ class SparseLDL {
                     const std::function<std::string(int)> &b) const;
   long factor_operations() const;
   long solve_operations() const;
-  bool in_pattern(int i, int j) const { return index_[i][j] >= 0; }
   bool diagonal() const { return entries_.empty(); }
   int dinv_index(int i) const { return int(entries_.size()) + n_ + i; }  // storage slot of 1/d_i
 
