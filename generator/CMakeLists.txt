@@ -5,11 +5,27 @@ add_library(ttbgen_core STATIC
 target_include_directories(ttbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC PkgConfig::LUA ${CMAKE_DL_LIBS})
 
+# The generator's identity for the source hash of every emitted file: a change
+# to any of these re-configures and so marks generated/ stale.
+file(GLOB generator_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+list(APPEND generator_sources ${CMAKE_SOURCE_DIR}/runtime/ttb_model.h
+     ${CMAKE_SOURCE_DIR}/runtime/ttb_spline.h ${CMAKE_SOURCE_DIR}/runtime/ttb_spline.c)
+list(SORT generator_sources)
+set(generator_identity "")
+foreach(f IN LISTS generator_sources)
+  file(SHA1 ${f} h)
+  string(APPEND generator_identity ${h})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+endforeach()
+string(SHA1 TTB_GENERATOR_HASH "${generator_identity}")
+
 add_executable(ttbgen main.cpp)
 target_link_libraries(ttbgen PRIVATE ttbgen_core)
 target_compile_definitions(ttbgen PRIVATE
   TTB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
-  TTB_RUNTIME_DIR="${CMAKE_SOURCE_DIR}/runtime")
+  TTB_RUNTIME_DIR="${CMAKE_SOURCE_DIR}/runtime"
+  TTB_GENERATOR_HASH="${TTB_GENERATOR_HASH}")
 
 # cmake --build build --target regenerate: re-emit generated/ from models/.
 set(regenerate_commands)

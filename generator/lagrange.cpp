@@ -182,6 +182,10 @@ Equations derive(const Model &m) {
   }
   KineticSplit split;
   for (const KineticTerm &k : m.kinetic) split_kinetic(m, k.value, 1, split);
+  // c e^2 = c (-e)^2: take the sign whose structure hashes lower, whichever
+  // GiNaC produced (its choice follows memory addresses), then a fixed order.
+  for (auto &sq : split.squares)
+    if (stable_hash((-sq.second).expand()) < stable_hash(sq.second.expand())) sq.second = -sq.second;
   std::sort(split.squares.begin(), split.squares.end(), [](const auto &a, const auto &b) {
     return std::make_pair(stable_hash(a.second), stable_hash(a.first)) <
            std::make_pair(stable_hash(b.second), stable_hash(b.first));

@@ -36,8 +36,19 @@ std::string read_file(const std::string &path) {
   return s.str();
 }
 
-// FNV-1a 64 over the model file and every building block: the emitted code
-// depends on nothing else but the generator itself.
+std::string hex(unsigned long long h) {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", h);
+  return buf;
+}
+
+unsigned long long fnv1a(const std::string &text, unsigned long long h = 1469598103934665603ULL) {
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  return h;
+}
+
+// FNV-1a 64 over the model file, every building block and the generator's own
+// sources (TTB_GENERATOR_HASH, taken by CMake): all the emitted code depends on.
 std::string source_hash(const std::string &model, const std::string &libdir) {
   std::vector<std::string> files{model};
   std::string blocks = libdir + "/ttb";
@@ -49,12 +60,40 @@ std::string source_hash(const std::string &model, const std::string &libdir) {
     closedir(d);
   }
   std::sort(files.begin() + 1, files.end());
-  unsigned long long h = 1469598103934665603ULL;
-  for (const std::string &f : files)
-    for (unsigned char c : read_file(f)) h = (h ^ c) * 1099511628211ULL;
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", h);
-  return buf;
+  unsigned long long h = fnv1a(TTB_GENERATOR_HASH);
+  for (const std::string &f : files) h = fnv1a(read_file(f), h);
+  return hex(h);
+}
+
+// The last line of every emitted file: a checksum of all before it, so a hand
+// edit shows as clearly as a stale source.
+std::string with_checksum(const std::string &text) {
+  return text + "/* ttbgen checksum " + hex(fnv1a(text)) + " */\n";
+}
+
+// generated/<model>.c and .h are what this generator makes of the model now:
+// their banner names the current source hash and their checksums hold. Byte
+// comparison with a fresh generation would also depend on the build of ttbgen
+// (GiNaC orders terms by addresses), this does not. Returns the problems.
+std::string check_fresh(const std::string &model_path, const std::string &libdir,
+                        const std::string &dir, const std::string &name) {
+  std::string want = source_hash(model_path, libdir), problems;
+  for (const char *ext : {".c", ".h"}) {
+    std::string path = dir + "/" + name + ext, text;
+    try {
+      text = read_file(path);
+    } catch (const ttb::Error &) {
+      problems += path + ": missing\n";
+      continue;
+    }
+    size_t last = text.rfind("/* ttbgen checksum ", text.size() >= 2 ? text.size() - 2 : 0);
+    bool intact = last != std::string::npos &&
+                  text.compare(last, std::string::npos, "/* ttbgen checksum " + hex(fnv1a(text.substr(0, last))) + " */\n") == 0;
+    if (!intact) problems += path + ": edited by hand or truncated (checksum does not match)\n";
+    if (text.find("(sources " + want + ")") == std::string::npos)
+      problems += path + ": stale, generated from other sources than " + model_path + " and the generator now\n";
+  }
+  return problems;
 }
 
 void write_atomically(const std::string &path, const std::string &text) {
@@ -84,6 +123,7 @@ std::string display_source(const std::string &path, const std::string &libdir) {
 
 int usage() {
   std::cerr << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]\n"
+               "       ttbgen MODEL.lua --check DIR   is DIR/<model>.c/.h fresh and untouched?\n"
                "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
                "  --so           keep the verified shared object DIR/<model>.so\n"
                "  --lib LIBDIR   building-block library (holds ttb/*.lua), default " TTB_MODELS_DIR "\n"
@@ -104,7 +144,7 @@ static void reexec_without_aslr(char **argv) {
 
 int main(int argc, char **argv) {
   reexec_without_aslr(argv);
-  std::string model_path, out_dir, libdir = TTB_MODELS_DIR, include_dir = TTB_RUNTIME_DIR;
+  std::string model_path, out_dir, check_dir, libdir = TTB_MODELS_DIR, include_dir = TTB_RUNTIME_DIR;
   bool keep_so = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -112,12 +152,22 @@ int main(int argc, char **argv) {
     else if (a == "--lib" && i + 1 < argc) libdir = argv[++i];
     else if (a == "--include" && i + 1 < argc) include_dir = argv[++i];
     else if (a == "--so") keep_so = true;
+    else if (a == "--check" && i + 1 < argc) check_dir = argv[++i];
     else if (a == "-h" || a == "--help") return usage();
     else if (model_path.empty() && a[0] != '-') model_path = a;
     else return usage();
   }
-  if (model_path.empty() || out_dir.empty()) return usage();
+  if (model_path.empty() || (out_dir.empty() == check_dir.empty())) return usage();
   try {
+    if (!check_dir.empty()) {
+      std::string base = model_path.substr(model_path.find_last_of('/') + 1);
+      std::string problems = check_fresh(model_path, libdir, check_dir, base.substr(0, base.rfind(".lua")));
+      std::fputs(problems.empty() ? ("ttbgen: " + check_dir + "/" + base.substr(0, base.rfind(".lua")) +
+                                     ".c/.h are fresh\n").c_str()
+                                  : problems.c_str(),
+                 problems.empty() ? stdout : stderr);
+      return problems.empty() ? 0 : 1;
+    }
     auto t0 = Clock::now();
     ttb::Model model = ttb::load_model(model_path, libdir);
     model.source = display_source(model_path, libdir);
@@ -131,8 +181,8 @@ int main(int argc, char **argv) {
     std::string hash = source_hash(model_path, libdir);
     ttb::EmittedModel code = ttb::emit_model(model, eq, hash);
     std::string base = out_dir + "/" + model.name;
-    write_atomically(base + ".h", code.header);
-    write_atomically(base + ".c", code.source);
+    write_atomically(base + ".h", with_checksum(code.header));
+    write_atomically(base + ".c", with_checksum(code.source));
     double t_emit = seconds_since(t2);
 
     auto t3 = Clock::now();

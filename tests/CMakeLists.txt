@@ -10,9 +10,11 @@ add_executable(test_symbolic test_symbolic.cpp)
 target_link_libraries(test_symbolic PRIVATE ttbgen_core)
 add_test(NAME generator_symbolic COMMAND test_symbolic ${models})
 
-# generated/ is what the generator emits now.
+# generated/ is what the generator emits now, and the check can tell.
 add_test(NAME generated_fresh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.sh
   $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} ${TTB_SHIPPED_MODELS})
+add_test(NAME generated_check_detects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fresh_detects.sh
+  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR})
 
 # Each mistake in a model file: a message naming file and line, a non-zero exit.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_models)

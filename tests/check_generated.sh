@@ -1,20 +1,14 @@
 #!/bin/sh
-# check_generated.sh TTBGEN SOURCE_DIR MODEL...: generated/ must be exactly what
-# the generator emits now from models/ (it is committed, never edited by hand).
+# check_generated.sh TTBGEN SOURCE_DIR MODEL...: generated/ holds what the
+# generator makes of models/ now (its banner names the current hash of the
+# model, the building blocks and the generator) and nobody edited it by hand
+# (its checksum line holds).
 ttbgen=$1
 src=$2
 shift 2
-tmp=$(mktemp -d) || exit 1
-trap 'rm -rf "$tmp"' EXIT
 stale=0
 for model in "$@"; do
-  "$ttbgen" "$src/models/$model.lua" --out "$tmp" >/dev/null || exit 1
-  for ext in c h; do
-    if ! cmp -s "$tmp/$model.$ext" "$src/generated/$model.$ext"; then
-      echo "generated/$model.$ext is stale (or missing)"
-      stale=1
-    fi
-  done
+  "$ttbgen" "$src/models/$model.lua" --check "$src/generated" || stale=1
 done
 if [ "$stale" -ne 0 ]; then
   echo "regenerate with: cmake --build build --target regenerate"
