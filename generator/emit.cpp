@@ -77,7 +77,8 @@ class Emitter {
   // ---- the mass matrix ----
   void plan_mass();
   std::string mass_helpers();
-  std::string mass_inputs(FunctionWriter &w);
+  std::string fn_accelerations();
+  void accelerations_call(FunctionWriter &w);
   std::string factor_call() const;
   std::vector<int> mass_rows_reached(const std::vector<int> &rows) const;
   long solve_cost() const;
@@ -119,7 +120,8 @@ class Emitter {
   }
   // "int <model>_<fn>(<params>) { body }", every parameter cast to void (some
   // functions do not read all of theirs), the operation count recorded.
-  std::string define(const std::string &fn, const std::string &params, FunctionWriter &w) {
+  std::string define(const std::string &fn, const std::string &params, FunctionWriter &w,
+                     bool file_local = false) {
     std::string casts, body = w.body();
     size_t start = 0;
     while (start < params.size()) {
@@ -131,7 +133,8 @@ class Emitter {
       start = end + 1;
     }
     ops_.push_back({fn, w.operations()});
-    return "int " + name_ + "_" + fn + "(" + params + ") {\n " + casts + "\n" + body + "}\n\n";
+    return std::string(file_local ? "static " : "") + "int " + name_ + "_" + fn + "(" + params +
+           ") {\n " + casts + "\n" + body + "}\n\n";
   }
 
   const Model &m_;
@@ -326,10 +329,10 @@ long Emitter::solve_cost() const {
   return m0_->solve_operations() + woodbury_solve_ops_;
 }
 
-// Declares f and the mass inputs, assigns f and this evaluation's M (or V).
-std::string Emitter::mass_inputs(FunctionWriter &w) {
-  w.text("  double f[" + str(nq_) + "];\n");
-  if (full_ || s_) w.text("  double ctx[" + str(nctx_) + "];\n");
+// q'' = M^-1 f of this evaluation into f, the mass factorisation in ctx: one
+// static function that rhs, jac_x and jac_p all call.
+std::string Emitter::fn_accelerations() {
+  FunctionWriter w = writer("?");
   if (full_) w.text("  double m[" + str(mass_entries_.size()) + "];\n");
   if (s_) w.text("  double v[" + str(nq_ * rank_) + "] = {0.0};\n");
   for (int i = 0; i < nq_; ++i) w.assign("f[" + str(i) + "]", dag_.from(eq_.f[i]));
@@ -340,21 +343,28 @@ std::string Emitter::mass_inputs(FunctionWriter &w) {
   for (int k = 0; k < rank_; ++k)
     for (int i = 0; i < nq_; ++i)
       if (!eq_.V[k][i].is_zero()) w.assign("v[" + str(i + k * nq_) + "]", dag_.from(eq_.V[k][i]));
-  long fops = full_ ? full_->factor_operations() : woodbury_factor_ops_;
-  std::string ctx = (full_ || s_) ? "ctx" : "0";
   if (full_ || s_) {
     w.text("  {\n    int status = " + name_ + "_factor(w, " + std::string(full_ ? "m" : "v") +
                ", ctx);\n    if (status) return status;\n  }\n",
-           fops);
+           full_ ? full_->factor_operations() : woodbury_factor_ops_);
   }
-  w.text("  " + name_ + "_solve(w, " + ctx + ", f);\n",
-         solve_cost());
-  return ctx;
+  w.text("  " + name_ + "_solve(w, ctx, f);\n  return 0;\n", solve_cost());
+  return define("accelerations",
+                "double t, const double *x, const double *p, const double *w, double *f,\n"
+                "    double *ctx",
+                w, true);
+}
+
+// In a caller: f = q'' and ctx from the accelerations function.
+void Emitter::accelerations_call(FunctionWriter &w) {
+  w.text("  double f[" + str(nq_) + "], ctx[" + str(std::max(1, nctx_)) + "];\n  {\n"
+         "    int status = " + name_ + "_accelerations(t, x, p, w, f, ctx);\n"
+         "    if (status) return status;\n  }\n");
 }
 
 std::string Emitter::fn_rhs() {
   FunctionWriter w = writer("f[");
-  mass_inputs(w);
+  accelerations_call(w);
   w.text("  {\n    int i;\n    for (i = 0; i < " + str(nq_) + "; ++i) {\n      xdot[i] = x[" +
          str(nq_) + " + i];\n      xdot[" + str(nq_) + " + i] = f[i];\n    }\n  }\n  return 0;\n");
   return define("rhs", "double t, const double *x, const double *p, const double *w, double *xdot", w);
@@ -389,7 +399,7 @@ std::string Emitter::fn_jac_x() {
   jac_pattern_ = J;
 
   FunctionWriter w = writer("f[");
-  std::string ctx = mass_inputs(w);
+  accelerations_call(w);
   w.text("  if (xdot) {\n    int i;\n    for (i = 0; i < " + str(nq_) + "; ++i) {\n      xdot[i] = x[" +
          str(nq_) + " + i];\n      xdot[" + str(nq_) + " + i] = f[i];\n    }\n  }\n");
   w.text("  double g[" + str(std::max<size_t>(1, Gs.row.size())) + "];\n");
@@ -410,7 +420,7 @@ std::string Emitter::fn_jac_x() {
   body += "      memset(b, 0, sizeof b);\n";
   body += "      for (j = " + gcol + "[col]; j < " + gcol + "[col + 1]; ++j) b[" + grow +
           "[j]] = g[j];\n";
-  body += "      " + name_ + "_solve(w, " + ctx + ", b);\n";
+  body += "      " + name_ + "_solve(w, ctx, b);\n";
   body += "      for (; k < " + name_ + "_jac_colind[col + 1]; ++k) jac[k] = -b[" + name_ +
           "_jac_row[k] - " + str(nq_) + "];\n";
   body += "    }\n  }\n  return 0;\n";
@@ -426,7 +436,7 @@ std::string Emitter::fn_jac_x() {
 std::string Emitter::fn_jac_p() {
   auto G = columns_of(eq_.R, fit_symbols());
   FunctionWriter w = writer("f[");
-  std::string ctx = mass_inputs(w);
+  accelerations_call(w);
   int nfit = int(fit_.size()), nx = 2 * nq_;
   w.text("  double b[" + str(nq_) + "];\n  int i;\n  memset(jac, 0, sizeof(double) * " +
          str(nx * nfit) + ");\n");
@@ -435,7 +445,7 @@ std::string Emitter::fn_jac_p() {
     if (G[c].empty()) continue;
     w.text("  memset(b, 0, sizeof b);\n");
     for (auto &e : G[c]) w.assign("b[" + str(e.first) + "]", dag_.from(e.second));
-    w.text("  " + name_ + "_solve(w, " + ctx + ", b);\n  for (i = 0; i < " + str(nq_) +
+    w.text("  " + name_ + "_solve(w, ctx, b);\n  for (i = 0; i < " + str(nq_) +
            "; ++i) jac[" + str(nq_ + c * nx) + " + i] = -b[i];\n");
     ops += solve_cost();
   }
@@ -708,7 +718,8 @@ std::string Emitter::descriptor(const std::string &hash) {
 
 EmittedModel Emitter::run(const std::string &hash) {
   std::string helpers = mass_helpers();
-  std::string functions = fn_rhs();
+  std::string functions = fn_accelerations();
+  functions += fn_rhs();
   functions += fn_jac_x();
   if (!fit_.empty()) functions += fn_jac_p();
   functions += fn_outputs();
