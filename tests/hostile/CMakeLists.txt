@@ -1,6 +1,12 @@
-# The hostile-input corpus (cases.txt): every case a ctest hostile_<name>,
-# run by run_case.sh.
-file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/cases.txt lines)
+# The hostile-input corpus (cases.txt and the cases_*.txt of each class of
+# hole): every case a ctest hostile_<name>, run by run_case.sh.
+file(GLOB case_files ${CMAKE_CURRENT_SOURCE_DIR}/cases.txt ${CMAKE_CURRENT_SOURCE_DIR}/cases_*.txt)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${case_files})
+set(lines "")
+foreach(case_file IN LISTS case_files)
+  file(STRINGS ${case_file} file_lines)
+  list(APPEND lines ${file_lines})
+endforeach()
 foreach(line IN LISTS lines)
   if(line MATCHES "^#" OR line STREQUAL "")
     continue()
@@ -8,7 +14,7 @@ foreach(line IN LISTS lines)
   string(REPLACE "|" ";" fields "${line}")
   list(LENGTH fields n)
   if(NOT n EQUAL 4)
-    message(FATAL_ERROR "tests/hostile/cases.txt: not name|exit|pattern|command: ${line}")
+    message(FATAL_ERROR "tests/hostile: a case is not name|exit|pattern|command: ${line}")
   endif()
   list(GET fields 0 name)
   list(GET fields 1 status)
