@@ -24,6 +24,16 @@ if(TTB_SANITIZE)
   add_link_options(${TTB_SANITIZE_FLAGS})
 endif()
 
+# The generator that makes the models of every test and example that is not a
+# test of the generator itself (ttb run, ttb check, ttb fit, the registry, the
+# examples): this build's ttbgen, unless TTB_MODEL_GENERATOR names another.
+# scripts/sanitize.sh names the uninstrumented ttbgen of build/: its
+# instrumented twin runs the generator's own tests (tests/hostile, bad models,
+# generated/), while ten coupled HSLM trains and the approach track at 24
+# modes, generated under AddressSanitizer, took over an hour of CI.
+set(TTB_MODEL_GENERATOR "" CACHE FILEPATH
+  "ttbgen for the models of tests that do not test the generator (default: this build's)")
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
@@ -44,6 +54,12 @@ set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain prof
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/ttb ${CMAKE_BINARY_DIR}/include)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/ttb/models SYMBOLIC)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/include/ttb ${CMAKE_BINARY_DIR}/include/ttb SYMBOLIC)
+
+if(TTB_MODEL_GENERATOR)
+  set(TTB_TEST_GEN ${TTB_MODEL_GENERATOR})
+else()
+  set(TTB_TEST_GEN $<TARGET_FILE:ttbgen>)
+endif()
 
 enable_testing()
 add_subdirectory(generator)

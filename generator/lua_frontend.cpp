@@ -290,6 +290,14 @@ std::string checked_text(lua_State *L, const char *s, size_t len, const std::str
   return std::string(s, len);
 }
 
+// Argument i, a string, whole: a NUL inside it stays (and fails the checks of a
+// name or a text) instead of cutting it short.
+std::string string_arg(lua_State *L, int i) {
+  size_t len;
+  const char *s = luaL_checklstring(L, i, &len);
+  return std::string(s, len);
+}
+
 // Argument i, an optional text (nil: empty), checked.
 std::string text_arg(lua_State *L, int i, const std::string &what) {
   if (lua_isnoneornil(L, i)) return "";
@@ -326,7 +334,9 @@ int l_params(lua_State *L) {
   lua_pushnil(L);
   while (lua_next(L, 1)) {
     if (lua_type(L, -2) != LUA_TSTRING) fail(L, "params: every key must be a parameter name");
-    names.push_back(lua_tostring(L, -2));
+    size_t len;
+    const char *key = lua_tolstring(L, -2, &len);
+    names.push_back(std::string(key, len));
     lua_pop(L, 1);
   }
   std::sort(names.begin(), names.end());  // pairs() order is not deterministic
@@ -373,7 +383,7 @@ int l_params(lua_State *L) {
 
 // coord("name", "unit", "meaning") -> the coordinate q; dot(q) is its velocity.
 int l_coord(lua_State *L) {
-  std::string name = luaL_checkstring(L, 1);
+  std::string name = string_arg(L, 1);
   claim_name(L, name, "coordinate");
   Frontend &f = frontend(L);
   Coord c;
@@ -485,7 +495,7 @@ int l_force(lua_State *L) {
 // output's zero crossings are located by the integrators (ttb_integrate.h).
 int l_output(lua_State *L) {
   Frontend &f = frontend(L);
-  std::string name = luaL_checkstring(L, 1);
+  std::string name = string_arg(L, 1);
   if (!valid_name(name)) fail(L, "output name '" + shown(name) + "' is not an identifier");
   if (f.outputs.count(name)) fail(L, "output '" + name + "' is declared twice");
   Output o;
@@ -512,7 +522,7 @@ int l_output(lua_State *L) {
 // report("name", e, "unit"): a derived quantity of the parameters.
 int l_report(lua_State *L) {
   Frontend &f = frontend(L);
-  std::string name = luaL_checkstring(L, 1);
+  std::string name = string_arg(L, 1);
   if (!valid_name(name)) fail(L, "report name '" + shown(name) + "' is not an identifier");
   for (const Report &r : f.model.reports)
     if (r.name == name) fail(L, "report '" + name + "' is declared twice, first at " + r.where);
@@ -538,7 +548,7 @@ int input_call(lua_State *L) {
 // derivatives follow from dot() and ddot() through the chain rule.
 int l_input(lua_State *L) {
   Frontend &f = frontend(L);
-  std::string name = luaL_checkstring(L, 1);
+  std::string name = string_arg(L, 1);
   claim_name(L, name, "input");
   Input in;
   in.name = name;
@@ -660,7 +670,7 @@ std::string block_file(const Frontend &f, const std::string &name) {
 // require "ttb.name" (a shipped block) or "my.block" (a block of the user's
 // beside the model file or on $TTB_PATH), loaded once, into the sandbox.
 int l_require(lua_State *L) {
-  std::string name = luaL_checkstring(L, 1);
+  std::string name = string_arg(L, 1);
   Frontend &f = frontend(L);
   lua_getfield(L, LUA_REGISTRYINDEX, "ttb.loaded");
   lua_getfield(L, -1, name.c_str());

@@ -2,15 +2,27 @@
 # sanitize.sh: the whole test suite again, built with AddressSanitizer,
 # UndefinedBehaviorSanitizer (float-cast-overflow included) and LeakSanitizer,
 # into build-sanitize/. Any report fails the test it comes from.
+#
+# The generator's own tests (tests/hostile, the bad models, generated/, the
+# symbolic and property tests) run the instrumented ttbgen. The models that
+# every other test and example only uses (ten coupled HSLM trains, the
+# approach track up to 24 modes, ...) are made by the uninstrumented ttbgen
+# of build/ (TTB_MODEL_GENERATOR, exported as TTB_GEN): generating them under
+# AddressSanitizer took over an hour of CI's 90 minutes and tests nothing the
+# generator's own tests do not. Run ./test (or scripts/setup.sh) first;
+# without build/bin/ttbgen every model is made by the instrumented one.
 set -eu
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DTTB_SANITIZE=ON >/dev/null
+gen=""
+[ -x build/bin/ttbgen ] && gen=$(pwd)/build/bin/ttbgen
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DTTB_SANITIZE=ON \
+  -DTTB_MODEL_GENERATOR="$gen" >/dev/null
 cmake --build build-sanitize -j "$jobs"
+[ -n "$gen" ] && export TTB_GEN="$gen"
 supp=$(pwd)/tests/sanitize/lsan.supp
 # The instrumented ttbgen runs several times slower than the normal one (every
-# GiNaC allocation goes through AddressSanitizer): the approach track's
-# 24-mode copy took over its default 600 s of CPU. The limit stays a guard
+# GiNaC allocation goes through AddressSanitizer). The limit stays a guard
 # against runaway generation; the hostile cases that test it set their own.
 export TTB_GEN_MAX_SECONDS="${TTB_GEN_MAX_SECONDS:-3600}"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:fast_unwind_on_malloc=0 \

@@ -10,14 +10,54 @@
 #include "ttb_fs.h"
 #include "ttb_paths.h"
 #include "ttb_spawn.h"
+#include "ttb_text.h"
+
+/* The first text of the script being written that ttb_gnuplot_string
+ * refused, shown escaped; empty while none was. One per thread: a script is
+ * written by the thread that draws it. */
+static __thread char refused[160];
 
 void ttb_gnuplot_string(FILE *gp, const char *s) {
+  const char *c;
+  for (c = s; *c; c++)
+    if ((unsigned char)*c < 0x20 || *c == 0x7f) {
+      if (!refused[0]) ttb_text_shown(refused, sizeof refused, s, 0);
+      fputs("''", gp);
+      return;
+    }
   fputc('\'', gp);
   for (; *s; s++) {
     if (*s == '\'') fputc('\'', gp);
     fputc(*s, gp);
   }
   fputc('\'', gp);
+}
+
+/* The script script(gp, ctx) writes, with terminal and output set, in a
+ * buffer (*text, *len; the caller frees it); TTB_EINVAL when it holds text
+ * ttb_gnuplot_string refused. */
+static int script_text(const char *tmp, int width, int height, int font_pt,
+                       ttb_gnuplot_script_fn script, const void *ctx, char **text, size_t *len,
+                       ttb_error *err) {
+  FILE *gp = open_memstream(text, len);
+  if (!gp) return ttb_fail(err, TTB_ENOMEM, "out of memory writing a plot's script");
+  refused[0] = '\0';
+  fprintf(gp, "set terminal pngcairo size %d,%d noenhanced font 'sans,%d'\nset output ",
+          width, height, font_pt);
+  ttb_gnuplot_string(gp, tmp);
+  fputc('\n', gp);
+  script(gp, ctx);
+  fputs("set output\n", gp);
+  if (fclose(gp) != 0) {
+    free(*text);
+    return ttb_fail(err, TTB_ENOMEM, "out of memory writing a plot's script");
+  }
+  if (refused[0]) {
+    free(*text);
+    return ttb_fail(err, TTB_EINVAL,
+                    "a plot's title, label or path holds a control character: \"%s\"", refused);
+  }
+  return 0;
 }
 
 int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
@@ -29,15 +69,27 @@ int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
   FILE *gp;
   struct stat st;
   struct sigaction ignore, old;
+  char *text;
+  size_t len;
   int rc;
 
+  if (ttb_text_has_control(path, 0)) {
+    char shown[512];
+    return ttb_fail(err, TTB_EINVAL, "the plot's path holds a control character: \"%s\"",
+                    ttb_text_shown(shown, sizeof shown, path, 0));
+  }
   if (!prog || !*prog) prog = "gnuplot";
   if (!ttb_have_program(prog))
     return ttb_fail(err, TTB_ENOGNUPLOT, "gnuplot (%s) not found; %s not plotted", prog, path);
   if ((rc = ttb_atomic_open(&a, path, err))) return rc;
+  if ((rc = script_text(a.tmp, width, height, font_pt, script, ctx, &text, &len, err))) {
+    ttb_atomic_abort(&a);
+    return rc;
+  }
   argv[0] = (char *)prog;
   argv[1] = NULL;
   if (ttb_spawn(&child, argv, NULL, 1, err) || !(gp = child.in)) {
+    free(text);
     ttb_atomic_abort(&a);
     return ttb_fail(err, TTB_EPLOT, "cannot start gnuplot (%s)", prog);
   }
@@ -45,12 +97,8 @@ int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
   sigemptyset(&ignore.sa_mask);
   ignore.sa_flags = 0;
   sigaction(SIGPIPE, &ignore, &old);
-  fprintf(gp, "set terminal pngcairo size %d,%d noenhanced font 'sans,%d'\nset output ",
-          width, height, font_pt);
-  ttb_gnuplot_string(gp, a.tmp);
-  fputc('\n', gp);
-  script(gp, ctx);
-  fputs("set output\n", gp);
+  fwrite(text, 1, len, gp);
+  free(text);
   rc = ttb_spawn_wait(&child, "gnuplot", err);
   sigaction(SIGPIPE, &old, NULL);
   if (rc || stat(a.tmp, &st) != 0 || st.st_size == 0) {

@@ -23,7 +23,14 @@ typedef void (*ttb_gnuplot_script_fn)(FILE *gp, const void *ctx);
 int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
                     ttb_gnuplot_script_fn script, const void *ctx, ttb_error *err);
 
-/* s as a gnuplot single-quoted string ('' stands for '). */
+/*
+ * The one way text (a title, a label, a unit, a path: anything that may come
+ * from a user's file or its name) reaches gnuplot: s as a single-quoted
+ * string ('' stands for '), in which nothing but the quote is special. A
+ * control byte (below 0x20, or 0x7f) would end gnuplot's command and start
+ * the next, so s holding one is not written: the ttb_gnuplot_png drawing it
+ * fails with TTB_EINVAL naming the text, before gnuplot is started.
+ */
 void ttb_gnuplot_string(FILE *gp, const char *s);
 
 #endif

@@ -4,22 +4,71 @@
 
 #include <cmark-gfm-core-extensions.h>
 #include <cmark-gfm.h>
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ttb_figure.h"
 #include "ttb_fs.h"
 #include "ttb_sperling.h"
+#include "ttb_text.h"
 
 #define MAX_RESONANCES 4
 #define LIMIT_MARKS 240 /* the limit as a dotted grey line of marks */
 #define COMFORT_VERY_GOOD 1.0 /* m/s^2, EN 1990 Table A2.9: the level drawn on the comfort envelope */
 
-/* text with Markdown's punctuation escaped (a name in a table cell). */
+/* The one way text from the user (the bridge's name, the bridge file's path
+ * and name) reaches the report, by where it stands. ttb_check_report refuses
+ * text holding a control byte before any of them runs. */
+
+/* text with Markdown's punctuation escaped (a heading, a table cell). */
 static void md_text(FILE *fp, const char *text) {
   for (; *text; text++) {
-    if (strchr("\\`*_[]|#<>&!", *text)) fputc('\\', fp);
+    if (strchr("\\`*_[]|#<>&!()\"'~$", *text)) fputc('\\', fp);
     fputc(*text, fp);
+  }
+}
+
+/* text as a Markdown code span: fenced by one backtick more than its longest
+ * run of backticks, padded by a space on each side, so no backtick in it
+ * closes the span (CommonMark 6.1). */
+static void md_code(FILE *fp, const char *text) {
+  int run = 0, longest = 0, i;
+  const char *c;
+  for (c = text; *c; c++) {
+    run = *c == '`' ? run + 1 : 0;
+    if (run > longest) longest = run;
+  }
+  for (i = 0; i <= longest; i++) fputc('`', fp);
+  fprintf(fp, " %s ", text);
+  for (i = 0; i <= longest; i++) fputc('`', fp);
+}
+
+/* name + suffix as the target of a Markdown link or image: every byte but
+ * letters, digits and - . _ percent-encoded (RFC 3986), so a space, a
+ * parenthesis or a quote in a file name neither ends the target nor makes
+ * it point elsewhere. */
+static void md_target(FILE *fp, const char *name, const char *suffix) {
+  const char *parts[2] = {name, suffix};
+  int k;
+  for (k = 0; k < 2; k++)
+    for (const char *c = parts[k]; *c; c++) {
+      unsigned char u = (unsigned char)*c;
+      if (isalnum(u) || strchr("-._", u)) fputc(u, fp);
+      else fprintf(fp, "%%%02X", u);
+    }
+}
+
+/* text as HTML character data (the page's title). */
+static void html_text(FILE *fp, const char *text) {
+  for (; *text; text++) {
+    switch (*text) {
+    case '<': fputs("&lt;", fp); break;
+    case '>': fputs("&gt;", fp); break;
+    case '&': fputs("&amp;", fp); break;
+    case '"': fputs("&quot;", fp); break;
+    default: fputc(*text, fp);
+    }
   }
 }
 
@@ -110,24 +159,45 @@ static void markdown(FILE *fp, const ttb_bridge *b, const ttb_hslm_train *trains
   md_text(fp, b->name[0] ? b->name : name);
   fprintf(fp, "\n\nEN 1991-2 6.4.6 dynamic analysis against the ten HSLM-A trains (Annex E) as "
               "%s on the simply supported span in %d sine modes, every speed from "
-              "%g to %g km/h. Bridge file: `%s`. **Overall: %s.**\n\n",
+              "%g to %g km/h. Bridge file: ",
           r->coupled ? "coupled vehicles (car bodies and bogies on their suspensions, wheelsets on "
                        "the deck, the axle forces P of the moving-force train; docs/hslm.md)"
                      : "moving axle loads",
-          r->modes, b->lowest_speed, 1.2 * b->line_speed, b->file, pass ? "passes" : "FAILS");
+          r->modes, b->lowest_speed, 1.2 * b->line_speed);
+  md_code(fp, b->file);
+  fprintf(fp, ". **Overall: %s.**\n\n", pass ? "passes" : "FAILS");
   bridge_table(fp, b, r);
   criteria_table(fp, trains, r, phi);
-  if (figures)
-    fprintf(fp, "![peak deck acceleration against speed](%s_check_acc.png)\n"
-                "![peak midspan deflection against speed](%s_check_disp.png)\n%s%s%s\n", name, name,
-            r->coupled ? "![peak car-body acceleration against speed](" : "",
-            r->coupled ? name : "", r->coupled ? "_check_comfort.png)\n" : "");
+  if (figures) {
+    fputs("![peak deck acceleration against speed](", fp);
+    md_target(fp, name, "_check_acc.png");
+    fputs(")\n![peak midspan deflection against speed](", fp);
+    md_target(fp, name, "_check_disp.png");
+    fputs(")\n", fp);
+    if (r->coupled) {
+      fputs("![peak car-body acceleration against speed](", fp);
+      md_target(fp, name, "_check_comfort.png");
+      fputs(")\n", fp);
+    }
+    fputc('\n', fp);
+  }
   resonance_table(fp, trains, r);
   fprintf(fp, "Not covered here: track irregularities (φ''), continuous or skew spans, torsion and "
               "deck twist, %sreal trains other than HSLM-A. Sources of every number: docs/check.md and "
-              "docs/hslm.md. Envelopes as data: `%s_check_sweep%s.csv` (%ld crossings in %.2f s on "
-              "%d threads).\n", r->coupled ? "" : "coupled vehicles and passenger comfort (`ttb check "
-          "--vehicles coupled`), ", name, r->coupled ? "_A1` … `_A10" : "", r->nspeeds * TTB_HSLM_TRAINS, r->seconds, r->threads);
+              "docs/hslm.md. Envelopes as data: ", r->coupled ? "" : "coupled vehicles and passenger "
+          "comfort (`ttb check --vehicles coupled`), ");
+  {
+    char csv[4200];
+    snprintf(csv, sizeof csv, "%s_check_sweep%s.csv", name, r->coupled ? "_A1" : "");
+    md_code(fp, csv);
+    if (r->coupled) {
+      fputs(" … ", fp);
+      snprintf(csv, sizeof csv, "%s_check_sweep_A10.csv", name);
+      md_code(fp, csv);
+    }
+  }
+  fprintf(fp, " (%ld crossings in %.2f s on %d threads).\n", r->nspeeds * TTB_HSLM_TRAINS,
+          r->seconds, r->threads);
 }
 
 static int write_text(const char *path, const char *text, size_t len, FILE *log, ttb_error *err) {
@@ -157,8 +227,7 @@ static int write_html(const char *path, const char *md, size_t len, const char *
   rc = body ? ttb_atomic_open(&a, path, err) : ttb_fail(err, TTB_ENOMEM, "out of memory for %s", path);
   if (rc == 0) {
     fputs("<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>", a.fp);
-    for (; *title; title++) /* the name holds no markup characters (ttb_check_spec.c) */
-      fputc(*title, a.fp);
+    html_text(a.fp, title);
     fputs("</title><style>body{font-family:sans-serif;max-width:60em;margin:1em auto;font-size:"
           "10.5pt}table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;"
           "padding:2px 6px;text-align:left}img{width:49%}</style></head><body>\n", a.fp);
@@ -231,6 +300,14 @@ int ttb_check_report(const ttb_bridge *b, const ttb_hslm_train *trains,
   size_t len = 0;
   FILE *fp;
   int rc, figures = 1;
+  const char *texts[3] = {b->name, b->file, name};
+  for (rc = 0; rc < 3; rc++)
+    if (ttb_text_has_control(texts[rc], 0)) {
+      char shown[256];
+      return ttb_fail(err, TTB_EINVAL, "the bridge's %s holds a control character: \"%s\"",
+                      rc == 0 ? "name" : rc == 1 ? "file's path" : "file's name",
+                      ttb_text_shown(shown, sizeof shown, texts[rc], 0));
+    }
   if ((rc = ttb_mkdirs(dir, err))) return rc;
   snprintf(limit, sizeof limit, "limit %.1f m/s²", r->acc_limit);
   snprintf(title, sizeof title, "%s: peak deck acceleration", b->name[0] ? b->name : name);

@@ -10,6 +10,7 @@
 
 #include "ttb_fs.h"
 #include "ttb_sandbox.h"
+#include "ttb_text.h"
 
 #define MAX_FILE_BYTES (1L << 20)
 
@@ -72,7 +73,8 @@ static int l_bridge(lua_State *L) {
             "line_speed, lowest_speed, speed_step, track, vehicles)", lua_tostring(L, -1));
   }
   snprintf(b->name, sizeof b->name, "%s", text(L, "name", ""));
-  if (strpbrk(b->name, "\n\r\t<>&")) luaL_error(L, "bridge: name must be one line of plain text");
+  if (ttb_text_has_control(b->name, 0))
+    luaL_error(L, "bridge: name must be one line of text (it holds a control character)");
   b->span = number(L, "span", "the span L [m]", 1, 0.0);
   positive(L, "span", b->span, "the span L [m]");
   b->EI = number(L, "EI", "the bending stiffness [N m^2]", 1, 0.0);

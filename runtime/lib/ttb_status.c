@@ -3,6 +3,9 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
+
+#include "ttb_text.h"
 
 const char *ttb_strerror(int status) {
   switch ((ttb_status)status) {
@@ -27,12 +30,18 @@ const char *ttb_strerror(int status) {
   return "unknown status";
 }
 
+/* Every message a user reads is made here, and what it quotes of a user's
+   file (a name, a path, a value) may hold any byte: a control byte in it is
+   shown as \xHH, never sent to the terminal (ttb_text.h). */
 int ttb_fail(ttb_error *err, int status, const char *fmt, ...) {
   if (err) {
+    char raw[TTB_ERROR_MAX];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err->msg, sizeof err->msg, fmt, ap);
+    vsnprintf(raw, sizeof raw, fmt, ap);
     va_end(ap);
+    if (ttb_text_has_control(raw, 1)) ttb_text_shown(err->msg, sizeof err->msg, raw, 1);
+    else memcpy(err->msg, raw, sizeof raw);
     err->status = status;
   }
   return status;
