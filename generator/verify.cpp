@@ -28,8 +28,9 @@ void compile_shared(const std::string &c_file, const std::string &so_file,
                     const std::string &include_dir) {
   const char *cc = std::getenv("CC");
   std::string dir = c_file.substr(0, c_file.find_last_of('/') + 1), log = so_file + ".log";
-  // gnu99: ISO C99 with the GNU extensions, among them no trigraphs.
-  std::vector<std::string> args = {cc && *cc ? cc : "cc", "-std=gnu99", "-O2", "-fPIC", "-shared",
+  // gnu99: ISO C99 with the GNU extensions, among them no trigraphs. -pipe:
+  // no assembly file between the compiler's passes to be left behind.
+  std::vector<std::string> args = {cc && *cc ? cc : "cc", "-std=gnu99", "-O2", "-fPIC", "-shared", "-pipe",
                                    "-I", include_dir, "-I", dir.empty() ? "." : dir,
                                    "-o", so_file, c_file, "-lm"};
   std::vector<char *> argv;

@@ -23,13 +23,15 @@ static void remember(pid_t pid, pid_t was) {
 void ttb_spawn_kill_children(void) {
   int i;
   for (i = 0; i < MAX_CHILDREN; i++)
-    if (children[i] > 0) kill(children[i], SIGKILL);
+    if (children[i] > 0) kill(-children[i], SIGTERM);
 }
 
-/* In the child: die with the parent, redirect, exec; never returns. */
+/* In the child: lead a process group of its own, die with the parent,
+   redirect, exec; never returns. */
 static void child(char *const argv[], const char *log, int in_fd, pid_t parent) {
   int fd;
-  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  setpgid(0, 0);
+  prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != parent) _exit(127); /* the parent is gone already */
   if (in_fd < 0) in_fd = open("/dev/null", O_RDONLY);
   if (in_fd >= 0 && in_fd != 0) dup2(in_fd, 0), close(in_fd);
@@ -58,6 +60,7 @@ int ttb_spawn(ttb_child *c, char *const argv[], const char *log, int want_stdin,
     return ttb_fail(err, TTB_EGEN, "cannot start %s: %s", argv[0], strerror(e));
   }
   if (c->pid == 0) child(argv, log, want_stdin ? pfd[0] : -1, parent);
+  setpgid(c->pid, c->pid); /* as the child does: whichever runs first */
   remember(c->pid, 0);
   if (want_stdin) {
     close(pfd[0]);

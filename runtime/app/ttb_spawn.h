@@ -1,10 +1,14 @@
 /*
  * ttb_spawn.h: starting the programs ttb needs (ttbgen, the C compiler,
  * gnuplot) from an argument vector, never through a shell, so that no path
- * or name can be read as a command. A child dies with the process that
- * started it (PR_SET_PDEATHSIG), so a killed ttb leaves no generator
- * spinning, and ttb_spawn_kill_children ends the ones still running (for a
- * signal handler).
+ * or name can be read as a command. A child leads a process group of its
+ * own and is sent SIGTERM when the process that started it dies
+ * (PR_SET_PDEATHSIG), even by SIGKILL; ttb_spawn_kill_children (called from
+ * the signal handlers of ttb_interrupt.h) sends SIGTERM to the whole group of
+ * every child still running, so that what a child started in turn (the C
+ * compiler's cc1 and as) dies with it. So a killed ttb leaves no generator
+ * spinning: ttbgen, told by SIGTERM, ends its compiler's group and removes its
+ * temporaries before it dies.
  */
 #ifndef TTB_SPAWN_H
 #define TTB_SPAWN_H
@@ -34,7 +38,8 @@ int ttb_spawn(ttb_child *c, char *const argv[], const char *log, int want_stdin,
    TTB_EGEN with "<what> failed (exit status N)" or "was killed by signal N". */
 int ttb_spawn_wait(ttb_child *c, const char *what, ttb_error *err);
 
-/* Sends SIGKILL to every child still running (async-signal-safe). */
+/* Sends SIGTERM to the process group of every child still running
+   (async-signal-safe). */
 void ttb_spawn_kill_children(void);
 
 #ifdef __cplusplus
