@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -72,6 +73,18 @@ std::string source_hash(const std::string &model, const std::string &libdir) {
   uint64_t h = fnv1a(TTB_GENERATOR_HASH);
   for (const std::string &f : files) h = fnv1a(read_file(f), h);
   return hex(h);
+}
+
+// Makes the output folder dir (one level) unless it is there, and makes sure
+// it is a folder this process can write in: before any work is done.
+void prepare_out(const std::string &dir) {
+  struct stat st;
+  if (mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+    throw ttb::Error("--out " + dir + ": cannot create the folder: " + std::strerror(errno));
+  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw ttb::Error("--out " + dir + ": not a folder");
+  if (access(dir.c_str(), W_OK | X_OK) != 0)
+    throw ttb::Error("--out " + dir + ": cannot write in it: " + std::strerror(errno));
 }
 
 // The last line of every emitted file: a checksum of all before it, so a hand
@@ -176,6 +189,7 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
   if (mkdir(tmp.c_str(), 0700) != 0)
     throw ttb::Error(out_dir + ": cannot create a folder to verify in: " + std::strerror(errno));
   ttb_cleanup_add(tmp.c_str());  // an interrupted ttbgen removes it (ttb_interrupt.h)
+  setenv("TMPDIR", tmp.c_str(), 1);  // the compiler's temporaries too: in it, never in /tmp
   for (const char *ext : {".h", ".c", ".so", ".so.log"}) ttb_cleanup_add((base + ext).c_str());
   ttb::VerifyOptions vo;
   vo.c_file = base + ".c";
@@ -202,6 +216,7 @@ int usage(std::ostream &out, int status) {
          "       ttbgen MODEL.lua --check DIR   is DIR/<model>.c/.h fresh and untouched?\n"
          "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
          "  --so           keep the verified shared object DIR/<model>.so\n"
+         "  --out DIR      (made when missing, its parent must exist)\n"
          "  --deps FILE    write the user's block files the model loaded, one a line\n"
          "  --lib LIBDIR   building-block library (holds ttb/*.lua), default $TTB_LIB or\n"
          "                 " << path_of(ttb_library_path) << "\n"
@@ -250,6 +265,7 @@ int main(int argc, char **argv) {
                  problems.empty() ? stdout : stderr);
       return problems.empty() ? 0 : 1;
     }
+    prepare_out(out_dir);
     auto t0 = Clock::now();
     ttb::Model model = ttb::load_model(model_path, libdir);
     model.source = display_source(model_path, libdir);
