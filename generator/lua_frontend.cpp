@@ -20,6 +20,9 @@
 
 #include "errors.h"
 #include "functions.h"
+#include "ttb_blocks.h"
+#include "ttb_hash.h"
+#include "ttb_paths.h"
 #include "ttb_sandbox.h"
 
 namespace ttb {
@@ -33,7 +36,7 @@ const char *const FRONTEND_KEY = "ttb.frontend";
 struct Frontend {
   Model model;
   std::string libdir;
-  std::vector<std::string> search;  // user blocks: the model file's folder, then $TTB_PATH
+  std::string model_file;  // its user blocks are found from its folder (ttb_blocks.h)
   std::string chunk;  // "@path" of the model file
   std::map<std::string, SourcePlace> taken;  // every declared name, where
   std::set<std::string> outputs;
@@ -637,10 +640,11 @@ int run_sandboxed(lua_State *L, const std::string &path, int nresults) {
 }
 
 // The file of block `name` (dotted identifiers, "my.block" -> my/block.lua):
-// ttb.<name> from the shipped library, any other from the model file's folder,
-// then the folders of $TTB_PATH; "" when none has it.
-std::string block_file(const Frontend &f, const std::string &name) {
-  std::string rel;
+// ttb.<name> from the shipped library, any other as ttb_block_find finds it
+// (the model file's folder, then $TTB_PATH); "" when none has it. rel = the
+// relative path without .lua.
+std::string block_file(const Frontend &f, const std::string &name, std::string &rel) {
+  rel.clear();
   for (size_t start = 0;;) {
     size_t dot = name.find('.', start);
     std::string part = name.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
@@ -649,12 +653,10 @@ std::string block_file(const Frontend &f, const std::string &name) {
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  std::vector<std::string> dirs;
-  if (name.rfind("ttb.", 0) == 0) dirs.push_back(f.libdir);
-  else dirs = f.search;
-  for (const std::string &d : dirs)
-    if (std::ifstream(d + "/" + rel + ".lua")) return d + "/" + rel + ".lua";
-  return "";
+  if (name.rfind("ttb.", 0) == 0)
+    return std::ifstream(f.libdir + "/" + rel + ".lua") ? f.libdir + "/" + rel + ".lua" : "";
+  char path[TTB_PATH_MAX];
+  return ttb_block_find(f.model_file.c_str(), rel.c_str(), path) == 0 ? path : "";
 }
 
 // require "ttb.name" (a shipped block) or "my.block" (a block of the user's
@@ -666,11 +668,15 @@ int l_require(lua_State *L) {
   lua_getfield(L, -1, name.c_str());
   if (!lua_isnil(L, -1)) return 1;
   lua_pop(L, 1);
-  std::string path = block_file(f, shown(name) == name ? name : "");
+  std::string rel, path = block_file(f, shown(name) == name ? name : "", rel);
+  uint64_t content = TTB_HASH_START;
   if (path.empty())
     fail(L, "require: no building block '" + shown(name) + "' (ttb.<name> from the library, " +
                 "others as <folder>/<name>.lua beside the model file or on TTB_PATH)");
-  if (name.rfind("ttb.", 0) != 0) f.model.blocks.push_back(path);
+  if (name.rfind("ttb.", 0) != 0) {
+    if (ttb_hash_file(&content, path.c_str()) != 0) fail(L, "require: cannot read " + path);
+    f.model.blocks.push_back({rel, path, content});
+  }
   run_sandboxed(L, path, 1);
   if (lua_isnil(L, -1)) {
     lua_pop(L, 1);
@@ -789,12 +795,7 @@ Model load_model(const std::string &path, const std::string &libdir) {
   if (!valid_name(f.model.name))
     throw Error(path + ": the file name must be an identifier, it names the model's C symbols");
   f.libdir = libdir;
-  char dir[4096];  // absolute, so that the cache can check the blocks from anywhere
-  std::string model_dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.find_last_of('/'));
-  f.search.push_back(realpath(model_dir.c_str(), dir) ? dir : model_dir);
-  std::istringstream ttb_path(std::getenv("TTB_PATH") ? std::getenv("TTB_PATH") : "");
-  for (std::string dir; std::getline(ttb_path, dir, ':');)
-    if (!dir.empty()) f.search.push_back(dir);
+  f.model_file = path;
   f.chunk = "@" + path;
 
   lua_State *L = ttb_sandbox_open(nullptr);

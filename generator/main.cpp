@@ -20,6 +20,7 @@
 
 #include "blame.h"
 #include "emit.h"
+#include "ttb_blocks.h"
 #include "ttb_fs.h"
 #include "ttb_hash.h"
 #include "ttb_interrupt.h"
@@ -72,6 +73,14 @@ std::string source_hash(const std::string &model, const std::string &libdir) {
   std::sort(files.begin() + 1, files.end());
   uint64_t h = fnv1a(TTB_GENERATOR_HASH);
   for (const std::string &f : files) h = fnv1a(read_file(f), h);
+  return hex(h);
+}
+
+// The cache key of a model ttb generates (ttb_blocks.h): the key of its file,
+// file_key, extended by every block of the user's it loaded, as read.
+std::string cache_key(const std::string &file_key, const ttb::Model &model) {
+  uint64_t h = ttb_block_key_start(file_key.c_str());
+  for (const ttb::UserBlock &b : model.blocks) h = ttb_block_key(h, b.rel.c_str(), b.path.c_str(), b.content);
   return hex(h);
 }
 
@@ -217,7 +226,10 @@ int usage(std::ostream &out, int status) {
          "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
          "  --so           keep the verified shared object DIR/<model>.so\n"
          "  --out DIR      (made when missing, its parent must exist)\n"
-         "  --deps FILE    write the user's block files the model loaded, one a line\n"
+         "  --deps FILE    write the user's blocks the model loaded, one relative path\n"
+         "                 (my/block) a line\n"
+         "  --key HEX      the cache key of the model file (ttb's cache): the descriptor's\n"
+         "                 hash is then this key extended by the user's blocks\n"
          "  --lib LIBDIR   building-block library (holds ttb/*.lua), default $TTB_LIB or\n"
          "                 " << path_of(ttb_library_path) << "\n"
          "  --include DIR  folder of ttb_model.h, default " << path_of(ttb_include_path) << "\n"
@@ -229,7 +241,7 @@ int usage(std::ostream &out, int status) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  std::string model_path, out_dir, check_dir, deps_file, libdir = path_of(ttb_library_path),
+  std::string model_path, out_dir, check_dir, deps_file, file_key, libdir = path_of(ttb_library_path),
                                                include_dir = path_of(ttb_include_path);
   bool keep_so = false;
   double max_seconds = env_number("TTB_GEN_MAX_SECONDS", 600);
@@ -241,6 +253,7 @@ int main(int argc, char **argv) {
     else if (a == "--include" && i + 1 < argc) include_dir = argv[++i];
     else if (a == "--so") keep_so = true;
     else if (a == "--deps" && i + 1 < argc) deps_file = argv[++i];
+    else if (a == "--key" && i + 1 < argc) file_key = argv[++i];
     else if ((a == "--max-seconds" || a == "--max-memory") && i + 1 < argc) {
       char *end;
       double v = std::strtod(argv[++i], &end);
@@ -281,7 +294,8 @@ int main(int argc, char **argv) {
       t_derive = seconds_since(t1);
       auto t2 = Clock::now();
       ttb::set_stage("emit");
-      code = ttb::emit_model(model, eq, source_hash(model_path, libdir));
+      code = ttb::emit_model(model, eq, file_key.empty() ? source_hash(model_path, libdir)
+                                                          : cache_key(file_key, model));
       t_emit = seconds_since(t2);
       auto t3 = Clock::now();
       ttb::set_stage("verify");
@@ -299,7 +313,7 @@ int main(int argc, char **argv) {
     }
     if (!deps_file.empty()) {
       std::string list;
-      for (const std::string &b : model.blocks) list += b + "\n";
+      for (const ttb::UserBlock &b : model.blocks) list += b.rel + "\n";
       write_atomically(deps_file, list);
     }
     std::printf("ttbgen: %s: %zu coordinates, %zu parameters, %zu outputs, mass %s%s\n",

@@ -5,6 +5,8 @@
 // The Lagrangian stages read this and nothing of Lua.
 #pragma once
 #include <ginac/ginac.h>
+
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,13 @@ struct Coord {
   std::string name, unit, meaning;
   SourcePlace where;
   GiNaC::realsymbol q, qd, qdd;
+};
+
+// A block of the user's the model loaded (ttb_blocks.h): its relative path
+// ("my/block"), the file found and the hash of the content that was read.
+struct UserBlock {
+  std::string rel, path;
+  uint64_t content;
 };
 
 struct Output {
@@ -81,7 +90,7 @@ struct Model {
   std::vector<Input> inputs;
   std::vector<Report> reports;
   std::vector<Contribution> contributions;
-  std::vector<std::string> blocks;  // the user's block files it loaded (not the library's)
+  std::vector<UserBlock> blocks;  // the user's blocks it loaded, in order (not the library's)
   GiNaC::ex duration;        // default end time, a parameter expression
   bool has_duration = false;
 

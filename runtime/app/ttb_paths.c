@@ -62,18 +62,20 @@ void ttb_include_path(char *buf, size_t size) {
     snprintf(buf, size, "include/ttb");
 }
 
-int ttb_have_program(const char *prog) {
+int ttb_find_program(const char *prog, char *found) {
   const char *path = getenv("PATH"), *s;
-  char buf[4096];
-  if (strchr(prog, '/')) return access(prog, X_OK) == 0;
+  if (strchr(prog, '/')) return ttb_pathf(found, "%s", prog) == 0 && access(prog, X_OK) == 0;
   for (s = path ? path : ""; *s;) {
     size_t len = strcspn(s, ":");
-    if (len > 0 && len + strlen(prog) + 2 < sizeof buf) {
-      snprintf(buf, sizeof buf, "%.*s/%s", (int)len, s, prog);
-      if (access(buf, X_OK) == 0) return 1;
-    }
+    if (len > 0 && ttb_pathf(found, "%.*s/%s", (int)len, s, prog) == 0 && access(found, X_OK) == 0)
+      return 1;
     s += len;
     if (*s == ':') s++;
   }
   return 0;
+}
+
+int ttb_have_program(const char *prog) {
+  char found[TTB_PATH_MAX];
+  return ttb_find_program(prog, found);
 }

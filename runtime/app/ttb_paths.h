@@ -43,6 +43,10 @@ void ttb_library_path(char *buf, size_t size);
 /* The headers generated code includes: <program dir>/../include/ttb. */
 void ttb_include_path(char *buf, size_t size);
 
+/* Whether prog (a path, or a name looked up on the PATH) is executable:
+   1 with its path in found (TTB_PATH_MAX bytes), else 0. */
+int ttb_find_program(const char *prog, char *found);
+
 /* Whether prog (a path, or a name looked up on the PATH) is executable. */
 int ttb_have_program(const char *prog);
 

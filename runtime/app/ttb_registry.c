@@ -1,5 +1,5 @@
 /* ttb_registry.c: shipped-model lookup and the generate-compile-load cache (POSIX). */
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* realpath */
 #include "ttb_registry.h"
 
 #include <dirent.h>
@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "ttb_blocks.h"
 #include "ttb_fs.h"
 #include "ttb_hash.h"
 #include "ttb_paths.h"
@@ -82,20 +83,43 @@ static int cmp_str(const void *a, const void *b) {
   return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
+/* Hashes the text s (with its end) into *h. */
+static void hash_text(uint64_t *h, const char *s) { *h = ttb_hash_bytes(*h, s, strlen(s) + 1); }
+
+/* Hashes the real folder of file: its own blocks are found from it. */
+static void hash_folder(uint64_t *h, const char *file) {
+  char dir[TTB_PATH_MAX];
+  hash_text(h, ttb_model_folder(file, dir) == 0 ? dir : file);
+}
+
+/* Hashes the C compiler ttbgen runs ($CC, else cc): its name, its real path
+   and its program (its flags are ttbgen's, hashed with it). */
+static void hash_compiler(uint64_t *h) {
+  const char *cc = getenv("CC");
+  char found[TTB_PATH_MAX], real[TTB_PATH_MAX];
+  cc = cc && *cc ? cc : "cc";
+  hash_text(h, cc);
+  if (ttb_find_program(cc, found) && realpath(found, real)) {
+    hash_text(h, real);
+    ttb_hash_file(h, real);
+  }
+}
+
 int ttb_model_hash(const char *file, const char *libdir, const char *gen, char hex[17],
                    ttb_error *err) {
   uint64_t h = TTB_HASH_START;
   pathlist l = {NULL, 0, 0};
-  char abi[32];
+  char abi[64];
   size_t i, skip = strlen(libdir);
   int rc = 0;
 
   const char *base = strrchr(file, '/');
   base = base ? base + 1 : file;
   if ((rc = ttb_input_file(file, TTB_MODEL_FILE_MAX, "model file", err))) return rc;
-  h = ttb_hash_bytes(h, base, strlen(base) + 1); /* the name makes the symbols */
+  hash_text(&h, base); /* the name makes the symbols */
   if (ttb_hash_file(&h, file) != 0)
     return ttb_fail(err, TTB_EIO, "cannot read model file %s: %s", file, strerror(errno));
+  hash_folder(&h, file);
   if (find_lua(libdir, &l) != 0) {
     pathlist_free(&l);
     return ttb_fail(err, TTB_EIO, "cannot read the Lua library %s: %s (set TTB_LIB)", libdir,
@@ -103,18 +127,44 @@ int ttb_model_hash(const char *file, const char *libdir, const char *gen, char h
   }
   if (l.n > 0) qsort(l.v, l.n, sizeof *l.v, cmp_str);
   for (i = 0; i < l.n && rc == 0; i++) {
-    h = ttb_hash_bytes(h, l.v[i] + skip, strlen(l.v[i] + skip) + 1); /* name relative to libdir */
+    hash_text(&h, l.v[i] + skip); /* name relative to libdir */
     if (ttb_hash_file(&h, l.v[i]) != 0)
       rc = ttb_fail(err, TTB_EIO, "cannot read %s: %s", l.v[i], strerror(errno));
   }
   pathlist_free(&l);
   if (rc) return rc;
-  snprintf(abi, sizeof abi, "TTB_MODEL_ABI=%d", TTB_MODEL_ABI);
-  h = ttb_hash_bytes(h, abi, strlen(abi) + 1);
-  if (getenv("TTB_PATH")) h = ttb_hash_bytes(h, getenv("TTB_PATH"), strlen(getenv("TTB_PATH")) + 1);
+  snprintf(abi, sizeof abi, "TTB_MODEL_ABI=%d ttb %s", TTB_MODEL_ABI, TTB_VERSION);
+  hash_text(&h, abi);
+  if (getenv("TTB_PATH")) hash_text(&h, getenv("TTB_PATH"));
   ttb_hash_file(&h, gen); /* a rebuilt generator invalidates the cache; a missing one shows later */
+  hash_compiler(&h);
   ttb_hash_hex(h, hex);
   return 0;
+}
+
+/* The seal of the entry of file key key (ttb_blocks.h): the key extended by
+   the blocks its deps text lists (their relative paths, one a line), each
+   found again now as ttbgen would find it, with its content now. -1 when one
+   is not found or cannot be read (the entry is stale). */
+static int entry_seal(const char *file, const char *key, char *deps, char seal[17]) {
+  uint64_t h = ttb_block_key_start(key);
+  char *line, *next, path[TTB_PATH_MAX];
+  for (line = deps; line && *line; line = next) {
+    uint64_t content = TTB_HASH_START;
+    if ((next = strchr(line, '\n'))) *next++ = '\0';
+    if (ttb_block_find(file, line, path) != 0 || ttb_hash_file(&content, path) != 0) return -1;
+    h = ttb_block_key(h, line, path, content);
+  }
+  ttb_hash_hex(h, seal);
+  return 0;
+}
+
+/* The seal of the entry whose deps file is path (as entry_seal); "-", which
+   no entry is sealed with, when it is missing, unsafe or stale. */
+static void seal_of(const char *file, const char *key, const char *path, char seal[17]) {
+  char *deps = ttb_cache_read(path);
+  if (!deps || entry_seal(file, key, deps, seal) != 0) strcpy(seal, "-");
+  free(deps);
 }
 
 /* The first LOG_SHOWN bytes of path, for an error message. */
@@ -129,12 +179,12 @@ static void read_head(const char *path, char *buf, size_t size) {
   buf[n] = '\0';
 }
 
-/* Runs `gen file --out dir --so --lib lib --deps list`, stdout and stderr to
-   dir/ttbgen.log. */
+/* Runs `gen file --out dir --so --lib lib --deps list --key key`, stdout and
+   stderr to dir/ttbgen.log. */
 static int run_generator(const char *gen, const char *file, const char *dir, const char *lib,
-                         const char *list, ttb_error *err) {
+                         const char *list, const char *key, ttb_error *err) {
   char log[TTB_PATH_MAX], out[LOG_SHOWN + 1], why[TTB_ERROR_MAX];
-  char *argv[10];
+  char *argv[12];
   ttb_child child;
   int rc;
   if (!ttb_have_program(gen))
@@ -152,7 +202,9 @@ static int run_generator(const char *gen, const char *file, const char *dir, con
   argv[6] = (char *)lib;
   argv[7] = "--deps";
   argv[8] = (char *)list;
-  argv[9] = NULL;
+  argv[9] = "--key";
+  argv[10] = (char *)key;
+  argv[11] = NULL;
   if ((rc = ttb_spawn(&child, argv, log, 0, err)) ||
       (rc = ttb_spawn_wait(&child, "ttbgen", err)) == 0)
     return rc;
@@ -161,74 +213,31 @@ static int run_generator(const char *gen, const char *file, const char *dir, con
   return ttb_fail(err, TTB_EGEN, "%s on %s:\n%s", why, file, out);
 }
 
-/* The user's block files a model loaded (ttbgen's list, a path a line) as
-   "<hash> <path>" lines into path, hashed now, so that an entry whose blocks
-   changed since is made again. */
-static int write_deps(const char *list, const char *path, ttb_error *err) {
-  char *text = ttb_read_text(list, 1L << 20, "the generator's list of blocks", err), *line, *next;
-  FILE *fp;
-  int rc = 0;
-  if (!text) return TTB_EGEN;
-  if (!(fp = fopen(path, "wx"))) {
-    free(text);
-    return ttb_fail(err, TTB_EIO, "cannot write %s", path);
-  }
-  for (line = text; line && *line; line = next) {
-    uint64_t h = TTB_HASH_START;
-    char hex[17];
-    if ((next = strchr(line, '\n'))) *next++ = '\0';
-    if (ttb_hash_file(&h, line) != 0) rc = ttb_fail(err, TTB_EIO, "cannot read block %s", line);
-    ttb_hash_hex(h, hex);
-    fprintf(fp, "%s %s\n", hex, line);
-  }
-  if (fclose(fp) != 0 && !rc) rc = ttb_fail(err, TTB_EIO, "cannot write %s", path);
-  free(text);
-  return rc;
-}
-
-/* Whether the blocks listed in the entry's deps file are as they were. */
-static int deps_unchanged(const char *deps) {
-  char *text = ttb_cache_read(deps), *line, *next;
-  int same = text != NULL;
-  for (line = text; same && line && *line; line = next) {
-    uint64_t h = TTB_HASH_START;
-    char hex[17];
-    if ((next = strchr(line, '\n'))) *next++ = '\0';
-    same = strlen(line) > 17 && ttb_hash_file(&h, line + 17) == 0;
-    if (same) ttb_hash_hex(h, hex), same = strncmp(line, hex, 16) == 0;
-  }
-  free(text);
-  return same;
-}
-
-/* Makes sure the cache entry <root>/<key> holds <name>.so, generating it when
-   missing (or not valid, or its blocks changed) in a private directory renamed
+/* Makes sure the cache entry <root>/<key> holds <name>.so sealed for the
+   blocks file loads now (seal, ttb_blocks.h), generating it when missing (or
+   not valid, or its blocks changed or moved) in a private directory renamed
    into place. */
 static int ensure_generated(const char *file, const char *name, const char *root,
                             const char *key, const char *gen, const char *lib, char *so,
-                            int *generated, ttb_error *err) {
-  char tmp[TTB_PATH_MAX], tmpso[TTB_PATH_MAX], list[TTB_PATH_MAX], deps[TTB_PATH_MAX];
-  int rc;
+                            char seal[17], int *generated, ttb_error *err) {
+  char tmp[TTB_PATH_MAX], tmpso[TTB_PATH_MAX], deps[TTB_PATH_MAX];
+  int rc, lock;
   *generated = 0;
-  if ((rc = ttb_cache_lookup(root, key, name, so, err)) < 0) return rc;
-  if (rc == 1) {
-    if (ttb_pathf(deps, "%s/%s/%s.deps", root, key, name)) return ttb_fail(err, TTB_EIO, "cache path too long");
-    if (deps_unchanged(deps)) return 0;
-    ttb_cache_remove(root, key);
-  }
-  if ((rc = ttb_cache_begin(root, key, tmp, err))) return rc;
-  if (ttb_pathf(list, "%s/%s.blocks", tmp, name) || ttb_pathf(deps, "%s/%s.deps", tmp, name) ||
-      ttb_pathf(tmpso, "%s/%s.so", tmp, name))
+  if (ttb_pathf(deps, "%s/%s/%s.deps", root, key, name)) return ttb_fail(err, TTB_EIO, "cache path too long");
+  seal_of(file, key, deps, seal);
+  if ((rc = ttb_cache_lookup(root, key, name, seal, so, err)) != 0) return rc < 0 ? rc : 0;
+  if ((rc = ttb_cache_begin(root, key, tmp, &lock, err))) return rc;
+  if (ttb_pathf(deps, "%s/%s.deps", tmp, name) || ttb_pathf(tmpso, "%s/%s.so", tmp, name))
     rc = ttb_fail(err, TTB_EIO, "cache path too long under %s", root);
-  if (!rc) rc = run_generator(gen, file, tmp, lib, list, err);
+  if (!rc) rc = run_generator(gen, file, tmp, lib, deps, key, err);
   if (!rc && access(tmpso, R_OK) != 0)
     rc = ttb_fail(err, TTB_EGEN, "ttbgen succeeded on %s but wrote no %s.so", file, name);
-  if (!rc && !(rc = write_deps(list, deps, err))) unlink(list);
-  if (!rc) rc = ttb_cache_commit(root, key, name, tmp, so, err);
   if (rc) {
-    ttb_cache_discard(tmp);
+    ttb_cache_discard(tmp, lock);
     return rc;
   }
+  seal_of(file, key, deps, seal);
+  if ((rc = ttb_cache_commit(root, key, name, seal, tmp, lock, so, err))) return rc;
   *generated = 1;
   return 0;
 }
@@ -262,28 +271,50 @@ static int check_abi(const ttb_model *m, const char *from, ttb_error *err) {
                   m->name, from, m->abi, TTB_MODEL_ABI);
 }
 
-static int open_file(const char *file, ttb_model_handle *h, ttb_error *err) {
-  char gen[TTB_PATH_MAX], lib[TTB_PATH_MAX], name[256], key[17], root[TTB_PATH_MAX], sym[300];
+/* Loads the entry's shared object h->so_path sealed with seal and takes its
+   descriptor, which must record seal as its sources' hash; *stale = 1 when it
+   records another (copied from another entry, or its blocks changed while it
+   was generated): the entry is to be made again. */
+static int load_entry(const char *file, const char *name, const char *seal, ttb_model_handle *h,
+                      int *stale, ttb_error *err) {
+  char sym[300];
   const ttb_model *m;
   int rc;
-
-  ttb_generator_path(gen, sizeof gen);
-  ttb_library_path(lib, sizeof lib);
-  if ((rc = model_name(file, name, sizeof name, err))) return rc;
-  if ((rc = ttb_model_hash(file, lib, gen, key, err))) return rc;
-  if ((rc = ttb_cache_root(root, err))) return rc;
-  rc = ensure_generated(file, name, root, key, gen, lib, h->so_path, &h->generated, err);
-  if (rc || (rc = ttb_cache_load(h->so_path, &h->dl, &h->fd, err))) return rc;
+  *stale = 0;
+  if ((rc = ttb_cache_load(h->so_path, seal, &h->dl, &h->fd, err))) return rc;
   snprintf(sym, sizeof sym, "%s_model", name);
   m = dlsym(h->dl, sym);
   if (!m) {
     rc = ttb_fail(err, TTB_EDLOPEN, "%s defines no symbol %s (model file %s)", h->so_path, sym,
                   file);
   } else if (!(rc = check_abi(m, h->so_path, err))) {
-    h->model = m;
-    return 0;
+    if (m->hash && strcmp(m->hash, seal) == 0) {
+      h->model = m;
+      return 0;
+    }
+    *stale = 1;
+    rc = ttb_fail(err, TTB_EGEN,
+                  "%s was generated from other sources (%s) than its cache key %s (model file %s)",
+                  h->so_path, m->hash ? m->hash : "none", seal, file);
   }
   ttb_model_close(h);
+  return rc;
+}
+
+static int open_file(const char *file, ttb_model_handle *h, ttb_error *err) {
+  char gen[TTB_PATH_MAX], lib[TTB_PATH_MAX], name[256], key[17], root[TTB_PATH_MAX], seal[17];
+  int rc, stale, tries;
+
+  ttb_generator_path(gen, sizeof gen);
+  ttb_library_path(lib, sizeof lib);
+  if ((rc = model_name(file, name, sizeof name, err))) return rc;
+  if ((rc = ttb_model_hash(file, lib, gen, key, err))) return rc;
+  if ((rc = ttb_cache_root(root, err))) return rc;
+  for (tries = 0; tries < 2; tries++) { /* a stale descriptor: made again, once */
+    rc = ensure_generated(file, name, root, key, gen, lib, h->so_path, seal, &h->generated, err);
+    if (rc || (rc = load_entry(file, name, seal, h, &stale, err)) == 0 || !stale) return rc;
+    ttb_cache_remove(root, key);
+  }
   return rc;
 }
 

@@ -2,13 +2,19 @@
  * ttb_registry.h: finding a model by name, or generating, compiling and
  * loading one from a Lua model file.
  *
- * For FILE.lua the runtime hashes (ttb_hash.h) the file, every .lua file under
- * the building-block library (ttb_paths.h: $TTB_LIB, else share/ttb/models
- * beside the program), the ttbgen executable and TTB_MODEL_ABI, and keeps the
- * generated code in $XDG_CACHE_HOME/ttb/<hash>/ (default ~/.cache/ttb/<hash>/),
- * running `ttbgen FILE --out DIR --so --lib LIB` ($TTB_GEN, else the ttbgen
- * installed beside the program) only when DIR/<name>.so is missing. <name> is the file's basename without
- * .lua; the shared object exports <name>_model.
+ * For FILE.lua the runtime hashes (ttb_hash.h) into the file's key: its name
+ * and content, its real folder, every .lua file under the building-block
+ * library (ttb_paths.h: $TTB_LIB, else share/ttb/models beside the program),
+ * TTB_MODEL_ABI and the library's version, $TTB_PATH, the ttbgen executable
+ * and the C compiler ($CC, else cc: name, real path, program). The generated
+ * code is kept in $XDG_CACHE_HOME/ttb/<key>/ (default ~/.cache/ttb/<key>/,
+ * ttb_cache.h), made by `ttbgen FILE --out DIR --so --lib LIB --deps DEPS
+ * --key KEY` ($TTB_GEN, else the ttbgen installed beside the program). The
+ * entry is sealed with the whole key (ttb_blocks.h): the file's key extended
+ * by every block of the user's it loaded (relative path, file found, content),
+ * found again at every open; the entry is used only when its sum holds for
+ * that seal and its descriptor's hash is the seal, else made again. <name> is
+ * the file's basename without .lua; the shared object exports <name>_model.
  */
 #ifndef TTB_REGISTRY_H
 #define TTB_REGISTRY_H
@@ -39,7 +45,7 @@ int ttb_model_open(const char *arg, const ttb_model *const *shipped, ttb_model_h
 /* Releases h (dlclose for a generated model). */
 void ttb_model_close(ttb_model_handle *h);
 
-/* The cache key of model file `file` as 16 hex digits (see above). */
+/* The key of model file `file` as 16 hex digits (see above). */
 int ttb_model_hash(const char *file, const char *libdir, const char *gen, char hex[17],
                    ttb_error *err);
 

@@ -1,6 +1,6 @@
 /* test_models.c: the hand-written test models (see test_models.h). Compiled
    with -DTEST_OSC_SYMBOL=<name>_model -DTEST_OSC_NAME='"<name>"'
-   [-DTEST_OSC_ABI=n] by fake_ttbgen.sh to stand in for a generated shared
+   [-DTEST_OSC_ABI=n] [-DTEST_OSC_HASH='"<key>"'] by fake_ttbgen.sh to stand in for a generated shared
    object. */
 #include "test_models.h"
 
@@ -12,6 +12,9 @@
 #endif
 #ifndef TEST_OSC_NAME
 #define TEST_OSC_NAME "test_osc"
+#endif
+#ifndef TEST_OSC_HASH
+#define TEST_OSC_HASH "0"
 #endif
 #ifndef TEST_OSC_ABI
 #define TEST_OSC_ABI TTB_MODEL_ABI
@@ -87,7 +90,7 @@ void test_osc_exact(const double *p, double x0, double v0, double t, double *x, 
 }
 
 const ttb_model TEST_OSC_SYMBOL = {
-    .abi = TEST_OSC_ABI, .name = TEST_OSC_NAME, .source = "tests/runtime/test_models.c", .hash = "0",
+    .abi = TEST_OSC_ABI, .name = TEST_OSC_NAME, .source = "tests/runtime/test_models.c", .hash = TEST_OSC_HASH,
     .nq = 1, .nx = 2, .np = 5, .nfit = 0, .ny = 3, .nwork = 2, .mass_kind = TTB_MASS_CONSTANT,
     .coord_names = osc_coords, .coord_units = osc_coord_units, .param_names = osc_pnames,
     .param_units = osc_punits, .param_descr = osc_pdescr, .param_defaults = osc_defaults,

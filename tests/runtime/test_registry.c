@@ -2,7 +2,9 @@
  * test_registry.c: shipped-model lookup and the generate-compile-load cache,
  * with fake_ttbgen.sh standing in for ttbgen (it compiles test_osc as the
  * model). Checks that the loaded model computes what the linked one does, that
- * the cache is hit and invalidated by a library change, and the errors.
+ * the cache is hit and invalidated by a library change, that a descriptor
+ * made from other sources than its key is refused, where a user's block is
+ * found, and the errors.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
@@ -10,6 +12,7 @@
 
 #include "test_models.h"
 #include "test_util.h"
+#include "ttb_blocks.h"
 #include "ttb_fs.h"
 #include "ttb_registry.h"
 
@@ -118,6 +121,50 @@ static void test_two_at_once(void) {
   ttb_model_close(&a);
 }
 
+/* A descriptor recording another hash than its entry's key: made again once,
+   then refused. */
+static void test_other_key(void) {
+  const char *count = TEST_TMP "/count";
+  ttb_model_handle h;
+  ttb_error err;
+  int before = count_lines(count);
+  CHECK_INT(ttb_model_open(TEST_TMP "/stale.lua", shipped, &h, &err), TTB_EGEN);
+  CHECK_CONTAINS(err.msg, "was generated from other sources (0123456789abcdef) than its cache key");
+  CHECK(h.dl == NULL && h.model == NULL);
+  CHECK_INT(count_lines(count), before + 2);
+  CHECK_INT(count_tmp(TEST_TMP "/cache/ttb"), 0);
+}
+
+/* A user's block: beside the model file first, then the folders of TTB_PATH in
+   order; a path that is not identifiers joined by '/' is none. */
+static void test_block_find(void) {
+  char path[4096];
+  ttb_error err;
+  CHECK_INT(ttb_mkdirs(TEST_TMP "/here/my", &err), TTB_OK);
+  CHECK_INT(ttb_mkdirs(TEST_TMP "/p1/my", &err), TTB_OK);
+  CHECK_INT(ttb_mkdirs(TEST_TMP "/p2/my", &err), TTB_OK);
+  write_file(TEST_TMP "/p1/my/a.lua", "return 1\n");
+  write_file(TEST_TMP "/p2/my/a.lua", "return 2\n");
+  write_file(TEST_TMP "/p2/my/b.lua", "return 3\n");
+  setenv("TTB_PATH", TEST_TMP "/nowhere::" TEST_TMP "/p1:" TEST_TMP "/p2", 1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/a", path), 0);
+  CHECK(strcmp(path, TEST_TMP "/p1/my/a.lua") == 0);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/b", path), 0);
+  CHECK(strcmp(path, TEST_TMP "/p2/my/b.lua") == 0);
+  write_file(TEST_TMP "/here/my/a.lua", "return 0\n");
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/a", path), 0);
+  CHECK_CONTAINS(path, "/here/my/a.lua");
+  CHECK(path[0] == '/'); /* the model's folder as its real path */
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/c", path), -1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "../here/my/a", path), -1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "/my/a", path), -1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my//a", path), -1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/a/", path), -1);
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/1a", path), -1);
+  unsetenv("TTB_PATH");
+  CHECK_INT(ttb_block_find(TEST_TMP "/here/m.lua", "my/b", path), -1);
+}
+
 static void test_errors(void) {
   ttb_model_handle h;
   ttb_error err;
@@ -166,6 +213,7 @@ int main(void) {
   write_file(TEST_TMP "/old.lua", "-- abi99\n");
   write_file(TEST_TMP "/junk.lua", "-- garbage\n");
   write_file(TEST_TMP "/bad-name.lua", "--\n");
+  write_file(TEST_TMP "/stale.lua", "-- otherkey\n");
   setenv("XDG_CACHE_HOME", TEST_TMP "/cache", 1);
   setenv("TTB_LIB", TEST_TMP "/lib", 1);
   setenv("TTB_GEN", FAKE_TTBGEN, 1);
@@ -173,6 +221,8 @@ int main(void) {
   test_shipped();
   test_generate();
   test_two_at_once();
+  test_other_key();
+  test_block_find();
   test_errors();
   test_home_cache();
   return test_report("test_registry");
