@@ -221,11 +221,12 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
 }
 
 int usage(std::ostream &out, int status) {
-  out << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]\n"
+  out << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR] [--deps FILE]\n"
+         "              [--key HEX]\n"
          "       ttbgen MODEL.lua --check DIR   is DIR/<model>.c/.h fresh and untouched?\n"
-         "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
+         "  --out DIR      write DIR/<model>.c and DIR/<model>.h (DIR made when missing,\n"
+         "                 its parent must exist; refused before any work otherwise)\n"
          "  --so           keep the verified shared object DIR/<model>.so\n"
-         "  --out DIR      (made when missing, its parent must exist)\n"
          "  --deps FILE    write the user's blocks the model loaded, one relative path\n"
          "                 (my/block) a line\n"
          "  --key HEX      the cache key of the model file (ttb's cache): the descriptor's\n"

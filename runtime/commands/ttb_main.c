@@ -43,9 +43,11 @@ static void usage(FILE *fp) {
     fprintf(fp, "  %-29s %s\n", call, commands[i].what);
   }
   fputs("MODEL is a shipped model's name (ttb list) or a model file NAME.lua, generated\n"
-        "with ttbgen and cached in $XDG_CACHE_HOME/ttb (default ~/.cache/ttb).\n"
+        "with ttbgen and cached in $XDG_CACHE_HOME/ttb (default ~/.cache/ttb), made\n"
+        "again when the file, a block it loads (or which file a block is), ttbgen, the\n"
+        "library or the C compiler change.\n"
         "Environment: TTB_GEN (the generator), TTB_LIB (the Lua block library),\n"
-        "TTB_GNUPLOT (gnuplot).\n",
+        "TTB_PATH (folders of your own blocks), TTB_GNUPLOT (gnuplot).\n",
         fp);
 }
 
