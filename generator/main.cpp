@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,7 @@
 
 #include "blame.h"
 #include "emit.h"
+#include "ttb_blocks.h"
 #include "ttb_fs.h"
 #include "ttb_hash.h"
 #include "ttb_interrupt.h"
@@ -72,6 +74,26 @@ std::string source_hash(const std::string &model, const std::string &libdir) {
   uint64_t h = fnv1a(TTB_GENERATOR_HASH);
   for (const std::string &f : files) h = fnv1a(read_file(f), h);
   return hex(h);
+}
+
+// The cache key of a model ttb generates (ttb_blocks.h): the key of its file,
+// file_key, extended by every block of the user's it loaded, as read.
+std::string cache_key(const std::string &file_key, const ttb::Model &model) {
+  uint64_t h = ttb_block_key_start(file_key.c_str());
+  for (const ttb::UserBlock &b : model.blocks) h = ttb_block_key(h, b.rel.c_str(), b.path.c_str(), b.content);
+  return hex(h);
+}
+
+// Makes the output folder dir (one level) unless it is there, and makes sure
+// it is a folder this process can write in: before any work is done.
+void prepare_out(const std::string &dir) {
+  struct stat st;
+  if (mkdir(dir.c_str(), 0777) != 0 && errno != EEXIST)
+    throw ttb::Error("--out " + dir + ": cannot create the folder: " + std::strerror(errno));
+  if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw ttb::Error("--out " + dir + ": not a folder");
+  if (access(dir.c_str(), W_OK | X_OK) != 0)
+    throw ttb::Error("--out " + dir + ": cannot write in it: " + std::strerror(errno));
 }
 
 // The last line of every emitted file: a checksum of all before it, so a hand
@@ -176,6 +198,7 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
   if (mkdir(tmp.c_str(), 0700) != 0)
     throw ttb::Error(out_dir + ": cannot create a folder to verify in: " + std::strerror(errno));
   ttb_cleanup_add(tmp.c_str());  // an interrupted ttbgen removes it (ttb_interrupt.h)
+  setenv("TMPDIR", tmp.c_str(), 1);  // the compiler's temporaries too: in it, never in /tmp
   for (const char *ext : {".h", ".c", ".so", ".so.log"}) ttb_cleanup_add((base + ext).c_str());
   ttb::VerifyOptions vo;
   vo.c_file = base + ".c";
@@ -198,11 +221,16 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
 }
 
 int usage(std::ostream &out, int status) {
-  out << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]\n"
+  out << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR] [--deps FILE]\n"
+         "              [--key HEX]\n"
          "       ttbgen MODEL.lua --check DIR   is DIR/<model>.c/.h fresh and untouched?\n"
-         "  --out DIR      write DIR/<model>.c and DIR/<model>.h\n"
+         "  --out DIR      write DIR/<model>.c and DIR/<model>.h (DIR made when missing,\n"
+         "                 its parent must exist; refused before any work otherwise)\n"
          "  --so           keep the verified shared object DIR/<model>.so\n"
-         "  --deps FILE    write the user's block files the model loaded, one a line\n"
+         "  --deps FILE    write the user's blocks the model loaded, one relative path\n"
+         "                 (my/block) a line\n"
+         "  --key HEX      the cache key of the model file (ttb's cache): the descriptor's\n"
+         "                 hash is then this key extended by the user's blocks\n"
          "  --lib LIBDIR   building-block library (holds ttb/*.lua), default $TTB_LIB or\n"
          "                 " << path_of(ttb_library_path) << "\n"
          "  --include DIR  folder of ttb_model.h, default " << path_of(ttb_include_path) << "\n"
@@ -214,7 +242,7 @@ int usage(std::ostream &out, int status) {
 }  // namespace
 
 int main(int argc, char **argv) {
-  std::string model_path, out_dir, check_dir, deps_file, libdir = path_of(ttb_library_path),
+  std::string model_path, out_dir, check_dir, deps_file, file_key, libdir = path_of(ttb_library_path),
                                                include_dir = path_of(ttb_include_path);
   bool keep_so = false;
   double max_seconds = env_number("TTB_GEN_MAX_SECONDS", 600);
@@ -226,6 +254,7 @@ int main(int argc, char **argv) {
     else if (a == "--include" && i + 1 < argc) include_dir = argv[++i];
     else if (a == "--so") keep_so = true;
     else if (a == "--deps" && i + 1 < argc) deps_file = argv[++i];
+    else if (a == "--key" && i + 1 < argc) file_key = argv[++i];
     else if ((a == "--max-seconds" || a == "--max-memory") && i + 1 < argc) {
       char *end;
       double v = std::strtod(argv[++i], &end);
@@ -250,6 +279,7 @@ int main(int argc, char **argv) {
                  problems.empty() ? stdout : stderr);
       return problems.empty() ? 0 : 1;
     }
+    prepare_out(out_dir);
     auto t0 = Clock::now();
     ttb::Model model = ttb::load_model(model_path, libdir);
     model.source = display_source(model_path, libdir);
@@ -265,7 +295,8 @@ int main(int argc, char **argv) {
       t_derive = seconds_since(t1);
       auto t2 = Clock::now();
       ttb::set_stage("emit");
-      code = ttb::emit_model(model, eq, source_hash(model_path, libdir));
+      code = ttb::emit_model(model, eq, file_key.empty() ? source_hash(model_path, libdir)
+                                                          : cache_key(file_key, model));
       t_emit = seconds_since(t2);
       auto t3 = Clock::now();
       ttb::set_stage("verify");
@@ -283,7 +314,7 @@ int main(int argc, char **argv) {
     }
     if (!deps_file.empty()) {
       std::string list;
-      for (const std::string &b : model.blocks) list += b + "\n";
+      for (const ttb::UserBlock &b : model.blocks) list += b.rel + "\n";
       write_atomically(deps_file, list);
     }
     std::printf("ttbgen: %s: %zu coordinates, %zu parameters, %zu outputs, mass %s%s\n",
