@@ -15,13 +15,20 @@
  *   - otherwise every text read back from the loaded model's descriptor
  *     equals what the file gave, byte for byte;
  *   - and nothing else ran: no file PWNED appears.
+ * Given the ttb program as well, the same for a bridge file's name through
+ * `ttb check`: refused with the file's line exactly when it holds a control
+ * byte, else the report's HTML title and Markdown heading, their escapes
+ * undone, say it byte for byte (and gnuplot drew it in the figures' titles).
  * The seed of each trial is printed with any failure; TTB_TEXT_TRIALS sets
  * the number of trials.
  */
 #define _POSIX_C_SOURCE 200809L
+#include <fcntl.h>
+#include <spawn.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "test_util.h"
@@ -212,14 +219,104 @@ static void trial(const char *root, unsigned seed) {
             victim, refused ? "to be refused" : "to be accepted", path);
 }
 
+/* Runs argv with its output into log: the exit status, or -1. */
+static int run(char *const argv[], const char *log) {
+  extern char **environ;
+  posix_spawn_file_actions_t fa;
+  pid_t pid;
+  int status = -1;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  if (posix_spawn(&pid, argv[0], &fa, NULL, argv, environ) == 0 && waitpid(pid, &status, 0) == pid)
+    status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  posix_spawn_file_actions_destroy(&fa);
+  return status;
+}
+
+/* The whole of file path (at most n - 1 bytes) into buf, NUL-terminated. */
+static size_t slurp(const char *path, char *buf, size_t n) {
+  FILE *fp = fopen(path, "rb");
+  size_t len = fp ? fread(buf, 1, n - 1, fp) : 0;
+  if (fp) fclose(fp);
+  buf[len] = '\0';
+  return len;
+}
+
+/* The text between `open` and `close` in doc, with HTML's entities (html=1)
+   or Markdown's backslash escapes (html=0) undone, into t. */
+static int between(const char *doc, const char *open, const char *close, int html, text *t) {
+  const char *a = strstr(doc, open), *b;
+  static const char *const entities[][2] = {{"&lt;", "<"}, {"&gt;", ">"}, {"&amp;", "&"}, {"&quot;", "\""}};
+  if (!a || !(b = strstr(a += strlen(open), close))) return 0;
+  t->n = 0;
+  while (a < b) {
+    size_t k, done = 0;
+    for (k = 0; html && k < 4 && !done; k++)
+      if (!strncmp(a, entities[k][0], strlen(entities[k][0])))
+        append(t, entities[k][1], 1), a += strlen(entities[k][0]), done = 1;
+    if (done) continue;
+    if (!html && *a == '\\' && a + 1 < b) a++;
+    append(t, a++, 1);
+  }
+  return 1;
+}
+
+static void bridge_trial(const char *root, const char *ttb, unsigned seed) {
+  text name, got;
+  char dir[4096], path[4300], out[4200], log[4200], doc[1 << 16], heading[160];
+  char *argv[] = {(char *)ttb, "check", path, "--out", out, NULL};
+  int controls, rc, failures = test_failures;
+  FILE *fp;
+  rng = 0x51ed2701f3a5c9b3ULL ^ seed;
+  if (next() % 2) hostile(&name);
+  else random_bytes(&name);
+  controls = has_control(&name);
+  snprintf(dir, sizeof dir, "%s/bridge_%u", root, seed);
+  CHECK(mkdir(dir, 0700) == 0);
+  snprintf(path, sizeof path, "%s/b.lua", dir);
+  snprintf(out, sizeof out, "%s/out", dir);
+  snprintf(log, sizeof log, "%s/log", dir);
+  if (!(fp = fopen(path, "w"))) return;
+  fputs("bridge { name = ", fp);
+  lua_literal(fp, &name);
+  fputs(", span = 20, EI = 6e10, mass = 25000, structure = \"prestressed_concrete\", ballasted = "
+        "true, line_speed = 200, lowest_speed = 200, speed_step = 20 }\n", fp);
+  fclose(fp);
+  rc = run(argv, log);
+  slurp(log, doc, sizeof doc);
+  if (controls) {
+    CHECK_INT(rc, 1);
+    CHECK_CONTAINS(doc, "b.lua:1: bridge: name must be one line of text");
+  } else {
+    CHECK(rc == 0 || rc == 3); /* passes or fails the criteria */
+    snprintf(path, sizeof path, "%s/b_check.html", out);
+    slurp(path, doc, sizeof doc);
+    CHECK(between(doc, "<title>Dynamic check: ", "</title>", 1, &got) && got.n == name.n &&
+          !memcmp(got.s, name.s, name.n));
+    snprintf(path, sizeof path, "%s/b_check.md", out);
+    slurp(path, doc, sizeof doc);
+    snprintf(heading, sizeof heading, "# Dynamic check: ");
+    CHECK(between(doc, heading, "\n", 0, &got) && got.n == name.n && !memcmp(got.s, name.s, name.n));
+    snprintf(path, sizeof path, "%s/b_check_acc.png", out);
+    CHECK(access(path, F_OK) == 0);
+  }
+  snprintf(path, sizeof path, "%s/PWNED", dir);
+  CHECK(access(path, F_OK) != 0);
+  if (test_failures != failures)
+    fprintf(stderr, "test_text_property: bridge seed %u (%s) failed; log %s\n", seed,
+            controls ? "to be refused" : "to be accepted", log);
+}
+
 int main(int argc, char **argv) {
   const char *env = getenv("TTB_TEXT_TRIALS");
   int trials = env ? atoi(env) : 24, k;
-  if (argc != 2) {
-    fprintf(stderr, "usage: test_text_property TMPDIR\n");
+  if (argc != 2 && argc != 3) {
+    fprintf(stderr, "usage: test_text_property TMPDIR [TTB]\n");
     return 2;
   }
   for (k = 0; k < trials; k++) trial(argv[1], 1000u + (unsigned)k);
+  for (k = 0; argc == 3 && k < trials / 3; k++) bridge_trial(argv[1], argv[2], 2000u + (unsigned)k);
   printf("test_text_property: %d trials, %d models loaded and read back, %d refused\n", trials,
          accepted, refusals);
   return test_report("test_text_property");
