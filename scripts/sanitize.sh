@@ -25,7 +25,10 @@ supp=$(pwd)/tests/sanitize/lsan.supp
 # GiNaC allocation goes through AddressSanitizer). The limit stays a guard
 # against runaway generation; the hostile cases that test it set their own.
 export TTB_GEN_MAX_SECONDS="${TTB_GEN_MAX_SECONDS:-3600}"
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:fast_unwind_on_malloc=0 \
+# Stacks are unwound by frame pointers (fast; full unwinding of every
+# allocation made the instrumented ttbgen 4 times slower), except in the MPI
+# ranks, which need full stacks for the suppressions (tests/sweep).
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 LSAN_OPTIONS=suppressions=$supp:print_suppressions=0 \
   ctest --test-dir build-sanitize --output-on-failure -j "$jobs"

@@ -5,6 +5,15 @@ find_program(MPIRUN NAMES mpirun mpiexec)
 set(mpirun "")
 if(MPI_C_FOUND AND MPIRUN)
   set(mpirun ${MPIRUN})
+  if(TTB_SANITIZE)
+    # Under the sanitizers the ranks unwind every allocation fully: Open MPI's
+    # components are loaded with dlopen and allocate at MPI_Init, and only a
+    # full stack names the library that LeakSanitizer's suppressions match
+    # (tests/sanitize/lsan.supp). Everything else unwinds fast (sanitize.sh).
+    configure_file(${CMAKE_SOURCE_DIR}/tests/sanitize/mpirun_full_unwind.sh.in
+      ${CMAKE_CURRENT_BINARY_DIR}/mpirun_full_unwind.sh @ONLY)
+    set(mpirun ${CMAKE_CURRENT_BINARY_DIR}/mpirun_full_unwind.sh)
+  endif()
 endif()
 add_test(NAME sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cli.sh
   $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/tmp_cli ${mpirun})
