@@ -55,6 +55,13 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/ttb ${CMAKE_BINARY_DIR}/include)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/ttb/models SYMBOLIC)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/include/ttb ${CMAKE_BINARY_DIR}/include/ttb SYMBOLIC)
 
+# One model cache for every test and example that uses generated models
+# without testing the cache itself (those keep caches of their own): each
+# model is made once a suite. scripts/sanitize.sh points its run at build/'s,
+# where the same ttbgen (TTB_MODEL_GENERATOR) has made them already.
+set(TTB_TEST_CACHE "${CMAKE_BINARY_DIR}/test-cache" CACHE PATH
+  "the model cache (XDG_CACHE_HOME) of the tests and examples that only use models")
+
 if(TTB_MODEL_GENERATOR)
   set(TTB_TEST_GEN ${TTB_MODEL_GENERATOR})
 else()

@@ -22,7 +22,7 @@ function(ttb_example name)
   target_link_libraries(${name} PRIVATE ttb_study ttb_models)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/generated)
   add_test(NAME example_${ex_TEST}
-    COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache
+    COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
       sh -c "prog=$0 dir=$1 && shift && rm -rf \"$dir\" && \"$prog\" \"$dir\" && cd \"$dir\" && for f; do test -s \"$f\" || { echo \"missing $dir/$f\"; exit 1; }; done"
       $<TARGET_FILE:${name}> ${CMAKE_CURRENT_BINARY_DIR}/out/${ex_TEST} ${ex_UNPARSED_ARGUMENTS})
 endfunction()

@@ -7,17 +7,20 @@
 # symbolic and property tests) run the instrumented ttbgen. The models that
 # every other test and example only uses (ten coupled HSLM trains, the
 # approach track up to 24 modes, ...) are made by the uninstrumented ttbgen
-# of build/ (TTB_MODEL_GENERATOR, exported as TTB_GEN): generating them under
-# AddressSanitizer took over an hour of CI's 90 minutes and tests nothing the
-# generator's own tests do not. Run ./test (or scripts/setup.sh) first;
-# without build/bin/ttbgen every model is made by the instrumented one.
+# of build/ (TTB_MODEL_GENERATOR, exported as TTB_GEN), into the model cache
+# ./test's run filled (TTB_TEST_CACHE), where they are found made: generating
+# them under AddressSanitizer took over an hour of CI's 90 minutes and tests
+# nothing the generator's own tests do not. Run ./test (or scripts/setup.sh)
+# first; without build/bin/ttbgen every model is made by the instrumented one.
 set -eu
 cd "$(dirname "$0")/.."
 jobs=$(nproc 2>/dev/null || echo 2)
 gen=""
 [ -x build/bin/ttbgen ] && gen=$(pwd)/build/bin/ttbgen
+cache=""
+[ -n "$gen" ] && cache=$(pwd)/build/test-cache
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DTTB_SANITIZE=ON \
-  -DTTB_MODEL_GENERATOR="$gen" >/dev/null
+  -DTTB_MODEL_GENERATOR="$gen" -DTTB_TEST_CACHE="${cache:-$(pwd)/build-sanitize/test-cache}" >/dev/null
 cmake --build build-sanitize -j "$jobs"
 [ -n "$gen" ] && export TTB_GEN="$gen"
 supp=$(pwd)/tests/sanitize/lsan.supp

@@ -78,7 +78,7 @@ bad_bridge(zeta "damping ratio 1.5: must lie in \\[0, 1\\)" --spans 30 --EI 1e10
 # The approach track's static rail deflection under one wheel against the
 # beam on an elastic foundation (and the model's own modal solution).
 add_test(NAME bridges_approach_static
-  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
     sh ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.sh $<TARGET_FILE:ttb>
     ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.lua ${CMAKE_CURRENT_BINARY_DIR}/approach_static)
 

@@ -30,7 +30,7 @@ target_include_directories(test_hslm_coupled PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(test_hslm_coupled PRIVATE TTB_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 add_test(NAME check_hslm_coupled COMMAND test_hslm_coupled)
 set_tests_properties(check_hslm_coupled PROPERTIES ENVIRONMENT
-  "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache;TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 
 # `ttb check --vehicles coupled` end to end on a few speeds (generates the ten
 # coupled models into the same cache as check_hslm_coupled).
@@ -38,4 +38,4 @@ add_test(NAME check_coupled_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_check_c
   $<TARGET_FILE:ttb> ${CMAKE_SOURCE_DIR}/examples/bridges/viaduct_20m.lua
   ${CMAKE_CURRENT_BINARY_DIR}/coupled_cli)
 set_tests_properties(check_coupled_cli PROPERTIES ENVIRONMENT
-  "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache;TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_LIB=${CMAKE_SOURCE_DIR}/models")

@@ -11,7 +11,7 @@ foreach(name sens recover identify curve input)
   add_test(NAME fit_${name} COMMAND test_fit_${name} ${CMAKE_CURRENT_SOURCE_DIR}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(fit_${name} PROPERTIES ENVIRONMENT
-    "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/cache;TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+    "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 endforeach()
 
 # Each malformed input: a message naming file, line and column, a non-zero exit.
