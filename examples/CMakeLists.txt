@@ -109,3 +109,8 @@ target_compile_definitions(two_span PRIVATE "MODAL_LUA=\"${CMAKE_SOURCE_DIR}/mod
 if(TARGET ttbgen)
   add_dependencies(two_span ttbgen)
 endif()
+
+# The longest examples start first (ctest -j runs the highest COST first), so
+# that a clean clone's suite does not end waiting on them one by one.
+set_tests_properties(example_approach_abutments example_approach_vcr example_two_span
+  example_ttbi_study PROPERTIES COST 1000)

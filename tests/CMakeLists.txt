@@ -20,6 +20,7 @@ add_test(NAME generated_fresh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_generate
   $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} ${TTB_SHIPPED_MODELS})
 add_test(NAME generated_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.sh
   $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} three_mass ttbi_rigid ttbi_train)
+set_tests_properties(generated_values generated_deterministic PROPERTIES COST 500) # start first
 add_test(NAME generated_check_detects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fresh_detects.sh
   $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR})
 

@@ -39,3 +39,4 @@ add_test(NAME check_coupled_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_check_c
   ${CMAKE_CURRENT_BINARY_DIR}/coupled_cli)
 set_tests_properties(check_coupled_cli PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+set_tests_properties(check_coupled_cli check_hslm_coupled PROPERTIES COST 1000) # start first

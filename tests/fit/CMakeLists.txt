@@ -13,6 +13,7 @@ foreach(name sens recover identify curve input)
   set_tests_properties(fit_${name} PROPERTIES ENVIRONMENT
     "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 endforeach()
+set_tests_properties(fit_sens fit_curve PROPERTIES COST 500) # among the longest: start first
 
 # Each malformed input: a message naming file, line and column, a non-zero exit.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad)
