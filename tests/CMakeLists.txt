@@ -55,9 +55,11 @@ add_test(NAME cli_user_model_file
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
           $<TARGET_FILE:ttb> run ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_user_model_file PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*variant.csv")
+# a negative suspension stiffness: the body falls off the unstable equilibrium
+# at a step the modes allow, until the state is beyond 1e100
 add_test(NAME cli_blowup
-  COMMAND ${expect_failure} "solution diverged at step [0-9]+, t = .*: state component beam_q[0-9].*try a smaller step, e.g. --dt"
-  $<TARGET_FILE:ttb> run three_mass --method rk4 --dt 0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+  COMMAND ${expect_failure} "solution diverged at step [0-9]+, t = .*: state component (yv|th).*try a smaller step, e.g. --dt"
+  $<TARGET_FILE:ttb> run three_mass --set k=-1e7 --method rk4 --dt 0.001 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 add_test(NAME cli_negative_mass_override
   COMMAND ${expect_failure} "mass matrix not positive definite at coordinate yv"
   $<TARGET_FILE:ttb> run three_mass --set Mv=-5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)

@@ -23,6 +23,7 @@
 #ifndef TTB_INSTANCE_H
 #define TTB_INSTANCE_H
 
+#include "ttb_integrate.h"
 #include "ttb_model.h"
 #include "ttb_status.h"
 #include "ttb_system.h"
@@ -144,6 +145,18 @@ int ttb_instance_update(ttb_instance *in, ttb_error *err);
 /* x0 = [q, q' = 0] with q the static equilibrium at t0 (Newton from q = 0;
    ttb_static.h); updates first when needed. */
 int ttb_instance_equilibrium(ttb_instance *in, double t0, ttb_error *err);
+
+/*
+ * The undamped modes about the initial state x0 at t0 (ttb_modes.h), for a
+ * run with options o: *unstable the modes with omega^2 < 0 (an indefinite
+ * stiffness: the state is unstable) and *omega2_min the lowest omega^2;
+ * TTB_EINVAL when o's fixed step is beyond the method's stability limit for
+ * the fastest mode (ttb_integrate_check_omega). A model without a mass or
+ * stiffness, or whose modes cannot be found (the run then reports why), has
+ * nothing to check: 0 with *unstable = 0.
+ */
+int ttb_instance_check_modes(const ttb_instance *in, double t0, const ttb_integrate_opts *o,
+                             int *unstable, double *omega2_min, ttb_error *err);
 
 /* The value of report `name` (report() in the model file) at the instance's
    parameters; TTB_EINVAL for an unknown name. */

@@ -82,7 +82,8 @@ typedef struct ttb_integrate_opts {
   double rtol, atol; /* adaptive: local error per step <= atol + rtol |x_i| */
   double h_min;     /* adaptive: smallest step; 0 = 1e-12 (t_end - t0) */
   double h_max;     /* adaptive: largest step; 0 = t_end - t0 */
-  long max_steps;   /* attempted steps, accepted or not (bdf: taken) */
+  long max_steps;   /* attempted steps, accepted or not (bdf: taken); 0 = the
+                       method's default (ttb_integrate_max_steps) */
   int pi_control;   /* dopri5: 1 = PI step-size control, 0 = standard control */
   ttb_linear_solver linear_solver; /* bdf */
   int max_order;    /* bdf: highest order 1 .. 5; 0 = TTB_BDF_ORDER */
@@ -98,9 +99,18 @@ typedef struct ttb_integrate_opts {
   const ttb_events *events; /* zero crossings to locate; NULL = none */
 } ttb_integrate_opts;
 
-/* dopri5, rtol 1e-6, atol 1e-9, PI control, automatic linear solver, 10^8
-   steps, output every step. */
+/* dopri5, rtol 1e-6, atol 1e-9, PI control, automatic linear solver, the
+   method's step limit, output every step. */
 void ttb_integrate_defaults(ttb_integrate_opts *o);
+
+/* The default step limits: a fixed-step method's count is known before the
+   run and may be large; an adaptive method that takes a million steps is
+   held back by a stiff mode (bdf's case) or a singularity, and would
+   otherwise crawl on for hours. */
+#define TTB_MAX_STEPS_FIXED 100000000L
+#define TTB_MAX_STEPS_ADAPTIVE 1000000L
+/* The step limit of o: max_steps, or the method's default when 0. */
+long ttb_integrate_max_steps(const ttb_integrate_opts *o);
 
 /* Called at t0, at every output time and at t_end, with xdot = F(t, x).
    A non-zero return stops the integration and is returned by ttb_integrate
@@ -125,6 +135,16 @@ typedef struct ttb_integrate_stats {
    ttb_integrate does too, and also that the run is at most 1e9 s long and its
    steps (fixed step) and outputs countable. */
 int ttb_integrate_check(const ttb_integrate_opts *o, ttb_error *err);
+
+/* A fixed step o->dt beyond the method's stability limit for a mode of
+   frequency omega_max [rad/s] (rk4: dt omega_max <= 2 sqrt(2)): TTB_EINVAL
+   naming label, the limit and a step within it; 0 for an adaptive method,
+   a step within the limit or omega_max <= 0. */
+int ttb_integrate_check_omega(const ttb_integrate_opts *o, double omega_max, const char *label,
+                              ttb_error *err);
+/* The limit itself: the largest stable fixed step for omega_max, or 0 when
+   the method has none (adaptive). */
+double ttb_stepper_stable_dt(const ttb_stepper_type *s, double omega_max);
 
 /*
  * Integrates sys from (t0, x0) to t_end > t0. rk4 stops with TTB_EBLOWUP

@@ -25,6 +25,17 @@ extern "C" {
 int ttb_modes(const ttb_model *m, const double *p, const double *w, double t, const double *q0,
               const int *keep, int nkeep, double *omega2, double *shapes, ttb_error *err);
 
+/* omega^2 below -TTB_MODES_NEGATIVE_RTOL times the largest |omega^2| is a
+   mode the stiffness does not restore (K indefinite: the state is unstable,
+   the motion grows like exp(sqrt(-omega^2) t)); above it, rounding of a zero
+   (a free rigid-body motion). */
+#define TTB_MODES_NEGATIVE_RTOL 1e-9
+
+/* The omega^2 of omega2[0..n) below which a mode is unstable (above), and
+   how many are. */
+double ttb_modes_unstable_below(int n, const double *omega2);
+int ttb_modes_unstable(int n, const double *omega2);
+
 /* Indices of the coordinates whose names match any of the comma-separated
    shell patterns (fnmatch); returns how many, or a negative status with err
    naming a pattern that matched nothing. idx has room for nq entries. */

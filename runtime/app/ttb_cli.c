@@ -62,6 +62,14 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     o->max_order = (int)q;
     return 1;
   }
+  if (strcmp(opt, "--max-steps") == 0) {
+    double n;
+    if (ttb_cli_number(opt, value, &n)) return TTB_EXIT_USAGE;
+    if (n != floor(n) || n < 1 || n > 1e15)
+      return ttb_cli_usage("--max-steps takes a whole number of steps 1 to 1e15, got '%s'", value);
+    o->max_steps = (long)n;
+    return 1;
+  }
   if (strcmp(opt, "--dt") == 0) num = &o->dt;
   else if (strcmp(opt, "--rtol") == 0) num = &o->rtol;
   else if (strcmp(opt, "--atol") == 0) num = &o->atol;

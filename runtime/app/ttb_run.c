@@ -52,6 +52,21 @@ static int output_columns(const ttb_model *m, const char *list, int *cols, int *
   return 0;
 }
 
+/* The modes about the initial state: a fixed step beyond the method's
+   stability limit refused, an indefinite stiffness warned about on the log. */
+static int check_modes(const ttb_instance *in, const ttb_run_opts *o,
+                       const ttb_integrate_opts *io, ttb_error *err) {
+  double omega2_min;
+  int unstable, rc = ttb_instance_check_modes(in, 0.0, io, &unstable, &omega2_min, err);
+  if (!rc && unstable && o->log)
+    fprintf(o->log, "warning: %s: the stiffness at the %s is indefinite: %d mode%s with "
+            "omega^2 < 0 (lowest %g (rad/s)^2, growing like exp(%.3g t), t in s); the state "
+            "is unstable (ttb modes lists them)\n", in->label,
+            o->from_rest ? "initial state (rest)" : "static equilibrium", unstable,
+            unstable == 1 ? "" : "s", omega2_min, sqrt(-omega2_min));
+  return rc;
+}
+
 /* The instance set up for the run: overrides, input profiles, work array,
    end time and the initial state; and the defaulted output schedule. */
 static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *io,
@@ -88,7 +103,8 @@ static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *
     else if (io->dt > 0.0) /* a count beyond a long fails ttb_integrate's step limit */
       io->out_every = (long)fmin(1e15, fmax(1.0, floor(in->t_end / io->dt / DEFAULT_OUTPUTS + 0.5)));
   }
-  return o->from_rest ? 0 : ttb_instance_equilibrium(in, 0.0, err);
+  if (!o->from_rest && (rc = ttb_instance_equilibrium(in, 0.0, err))) return rc;
+  return check_modes(in, o, io, err);
 }
 
 /* Room to reserve for the recorded rows (the history grows beyond it). */

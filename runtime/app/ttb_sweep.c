@@ -557,8 +557,8 @@ static int run_point(const ttb_sweep *s, ttb_instance *in, long i, collector *c,
                      ttb_error *err) {
   ttb_integrate_opts o = s->integ;
   ttb_system sys;
-  double t_end;
-  int rc;
+  double t_end, omega2_min;
+  int rc, unstable;
   ttb_sweep_set_point(s, in, i);
   if ((rc = ttb_sweep_attach(s, in, i, err)) || (rc = ttb_instance_update(in, err))) return rc;
   t_end = s->t_end > 0.0 ? s->t_end : in->t_end;
@@ -568,6 +568,7 @@ static int run_point(const ttb_sweep *s, ttb_instance *in, long i, collector *c,
   if ((s->ninputs || s->rails) && (rc = ttb_instance_check_inputs(in, 0.0, t_end, err)))
     return rc;
   if ((rc = ttb_instance_equilibrium(in, 0.0, err))) return rc;
+  if ((rc = ttb_instance_check_modes(in, 0.0, &o, &unstable, &omega2_min, err))) return rc;
   if (o.out_dt == 0.0 && o.out_every == 0) o.out_every = 1;
   if (s->samples > 0 && o.out_dt == 0.0) o.out_gap = t_end / (double)s->samples;
   if ((rc = ttb_recorder_init_summary(&c->r, in, s->cols, s->ncols, c->sum, err))) return rc;

@@ -51,9 +51,34 @@ static int parse(int argc, char **argv, modes_opts *o) {
   return 0;
 }
 
+/* Mode i of omega^2 om2 and shape phi: its frequency, or its growth rate
+   when om2 is below `unstable` (ttb_modes_unstable_below); a rounding error
+   of a zero frequency prints as 0. */
+static void print_mode(const ttb_model *m, const int *keep, int n, const double *M,
+                       const double *phi, int i, double om2, double unstable) {
+  int best = 0, j, nq = m->nq;
+  double share = 0, total = 0, w = sqrt(fabs(om2));
+  char f[32], omega[48];
+  for (j = 0; j < n; j++) {
+    double e = phi[j] * phi[j] * M[keep[j] + keep[j] * nq];
+    total += e;
+    if (e > share) share = e, best = j;
+  }
+  if (om2 < unstable) {
+    snprintf(f, sizeof f, "unstable");
+    snprintf(omega, sizeof omega, "rate %.6g 1/s", w);
+  } else {
+    if (om2 < 0) w = 0;
+    snprintf(f, sizeof f, "%.6g", w / (2 * M_PI));
+    snprintf(omega, sizeof omega, "%.6g", w);
+  }
+  printf("  %4d   %-12s  %-14s  %s (%.0f%%)\n", i + 1, f, omega, m->coord_names[keep[best]],
+         100 * share / (total > 0 ? total : 1));
+}
+
 static int report(ttb_instance *in, const modes_opts *o, ttb_error *err) {
   const ttb_model *m = in->model;
-  int nq = m->nq, n, i, j, rc = TTB_ENOMEM;
+  int nq = m->nq, n, i, unstable, rc = TTB_ENOMEM;
   int *keep = malloc(sizeof(int) * (size_t)nq);
   double *om2 = malloc(sizeof(double) * (size_t)nq);
   double *phi = malloc(sizeof(double) * (size_t)nq * (size_t)nq);
@@ -79,18 +104,15 @@ static int report(ttb_instance *in, const modes_opts *o, ttb_error *err) {
   printf("%s: %d coordinates%s, about the %s at t = %g s\n", m->name, n,
          o->keep ? " kept" : "", about, o->t);
   printf("  mode   f [Hz]        omega [rad/s]   dominant coordinate (share of kinetic energy)\n");
-  for (i = 0; i < n && i < o->count; i++) {
-    int best = 0;
-    double share = 0, total = 0, w = sqrt(fabs(om2[i]));
-    for (j = 0; j < n; j++) {
-      double e = phi[n * i + j] * phi[n * i + j] * M[keep[j] + keep[j] * nq];
-      total += e;
-      if (e > share) share = e, best = j;
-    }
-    printf("  %4d   %-12.6g  %-14.6g  %s (%.0f%%)\n", i + 1,
-           w / (2 * M_PI) * (om2[i] < 0 ? -1 : 1), w, m->coord_names[keep[best]],
-           100 * share / (total > 0 ? total : 1));
-  }
+  for (i = 0; i < n && i < o->count; i++)
+    print_mode(m, keep, n, M, phi + (size_t)n * (size_t)i, i, om2[i],
+               ttb_modes_unstable_below(n, om2));
+  unstable = ttb_modes_unstable(n, om2);
+  if (unstable)
+    printf("warning: the stiffness there is indefinite: %d mode%s with omega^2 < 0, whose "
+           "motion grows like exp(rate t) instead of oscillating; the %s is unstable (is a "
+           "stiffness negative?)\n",
+           unstable, unstable == 1 ? "" : "s", about);
   rc = 0;
 done:
   free(keep), free(om2), free(phi), free(M);

@@ -267,9 +267,9 @@ static int fail(bdf *b, int flag, ttb_error *err) {
                                           : "unknown");
   case CV_TOO_MUCH_WORK:
     return ttb_fail(err, TTB_EMAXSTEP,
-                    "%s: %ld steps reached at t = %.10g s before t_end = %g s; raise the step "
-                    "limit or loosen the tolerances",
-                    label, o->max_steps, t, b->t_end);
+                    "%s: bdf: the step limit of %ld steps (--max-steps) reached at t = %.10g s "
+                    "before t_end = %g s; raise --max-steps or loosen the tolerances",
+                    label, ttb_integrate_max_steps(o), t, b->t_end);
   case CV_TOO_MUCH_ACC:
     return ttb_fail(err, TTB_EINVAL,
                     "%s: tolerances rtol %g, atol %g are too tight for double precision at "
@@ -327,8 +327,8 @@ static int march(bdf *b, N_Vector y, double *xdot, double t0, ttb_output_fn out,
   for (j = 1; t < b->t_end; j++) {
     double tout = nout ? ttb_output_time(t0, b->t_end, o->out_dt, j, nout) : b->t_end;
     CVodeGetNumSteps(b->mem, &nst);
-    if (nst >= o->max_steps) return fail(b, CV_TOO_MUCH_WORK, err);
-    CVodeSetMaxNumSteps(b->mem, o->max_steps - nst);
+    if (nst >= ttb_integrate_max_steps(o)) return fail(b, CV_TOO_MUCH_WORK, err);
+    CVodeSetMaxNumSteps(b->mem, ttb_integrate_max_steps(o) - nst);
     if ((flag = CVode(b->mem, tout, y, &t, nout ? CV_NORMAL : CV_ONE_STEP)) < 0)
       return b->event_rc ? b->event_rc : fail(b, flag, err);
     if (flag == CV_ROOT_RETURN) {
@@ -424,5 +424,5 @@ done:
   return rc;
 }
 
-static const ttb_stepper_type bdf_type = {"bdf", 5, 1, 0, NULL, NULL, bdf_integrate};
+static const ttb_stepper_type bdf_type = {"bdf", 5, 1, 0, NULL, NULL, bdf_integrate, 0.0};
 const ttb_stepper_type *const ttb_bdf = &bdf_type;

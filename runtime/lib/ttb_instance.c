@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ttb_modes.h"
 #include "ttb_names.h"
 #include "ttb_params.h"
 #include "ttb_spline.h"
@@ -114,6 +115,26 @@ int ttb_instance_equilibrium(ttb_instance *in, double t0, ttb_error *err) {
   int rc;
   if (!in->updated && (rc = ttb_instance_update(in, err))) return rc;
   return ttb_initial_state(in->model, in->p, in->w, t0, in->x0, err);
+}
+
+int ttb_instance_check_modes(const ttb_instance *in, double t0, const ttb_integrate_opts *o,
+                             int *unstable, double *omega2_min, ttb_error *err) {
+  const ttb_model *m = in->model;
+  double *omega2;
+  ttb_error ignored;
+  int rc = 0;
+  *unstable = 0;
+  *omega2_min = 0.0;
+  if (!m->mass || !m->static_residual || !m->stiff_sparsity || m->nq == 0) return 0;
+  if (!(omega2 = malloc(sizeof(double) * (size_t)m->nq)))
+    return ttb_fail(err, TTB_ENOMEM, "model %s: out of memory for its modes", m->name);
+  if (ttb_modes(m, in->p, in->w, t0, in->x0, NULL, m->nq, omega2, NULL, &ignored) == 0) {
+    *unstable = ttb_modes_unstable(m->nq, omega2);
+    *omega2_min = omega2[0];
+    rc = ttb_integrate_check_omega(o, sqrt(fmax(omega2[m->nq - 1], 0.0)), in->label, err);
+  }
+  free(omega2);
+  return rc;
 }
 
 int ttb_instance_report(const ttb_instance *in, const char *name, double *value,

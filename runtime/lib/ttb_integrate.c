@@ -120,8 +120,13 @@ void ttb_integrate_defaults(ttb_integrate_opts *o) {
   o->method = ttb_dopri5;
   o->rtol = 1e-6;
   o->atol = 1e-9;
-  o->max_steps = 100000000L;
+  o->max_steps = 0;
   o->pi_control = 1;
+}
+
+long ttb_integrate_max_steps(const ttb_integrate_opts *o) {
+  if (o->max_steps > 0) return o->max_steps;
+  return o->method && o->method->adaptive ? TTB_MAX_STEPS_ADAPTIVE : TTB_MAX_STEPS_FIXED;
 }
 
 /* Number of intervals of length d in span, a last shorter one included;
@@ -257,6 +262,22 @@ static int fail_hmin(driver *d, long step, double t, double h, double h_min, int
                   ttb_system_state_name(d->sys, comp, name, sizeof name), value);
 }
 
+/* The step limit reached at t with step h: an adaptive method's steps are
+   held small by a fast mode (stiffness), for which bdf is made. */
+static int fail_max_steps(driver *d, long max_steps, double t, double h) {
+  if (!d->s->adaptive)
+    return ttb_fail(d->err, TTB_EMAXSTEP,
+                    "%s: %s: the step limit of %ld steps (--max-steps) reached at t = %.10g s "
+                    "before t_end = %g s", ttb_system_label(d->sys), d->s->name, max_steps, t,
+                    d->t_end);
+  return ttb_fail(d->err, TTB_EMAXSTEP,
+                  "%s: %s: the step limit of %ld steps (--max-steps) reached at t = %.10g s "
+                  "before t_end = %g s, its steps held down to %.3g s: the model is probably "
+                  "stiff (a fast mode that the motion does not need); try --method bdf, or a "
+                  "larger --max-steps",
+                  ttb_system_label(d->sys), d->s->name, max_steps, t, d->t_end, h);
+}
+
 /* The output at tout, t < tout < t + h, from the dense output of the step just taken. */
 static int emit_dense(driver *d, long step, double t, double h, double tout, const double *x,
                       const double *xnew, const double *k1, const double *knew,
@@ -358,8 +379,33 @@ int ttb_integrate_check(const ttb_integrate_opts *o, ttb_error *err) {
                     "method %s needs --rtol 0 or in [%g, 1) and a finite --atol > 0 (got rtol %g, "
                     "atol %g)",
                     o->method->name, TTB_TOL_MIN, o->rtol, o->atol);
-  if (o->max_steps < 1) return ttb_fail(err, TTB_EINVAL, "the step limit must be at least 1");
+  if (o->max_steps < 0)
+    return ttb_fail(err, TTB_EINVAL, "the step limit --max-steps %ld must be at least 1",
+                    o->max_steps);
   return 0;
+}
+
+double ttb_stepper_stable_dt(const ttb_stepper_type *s, double omega_max) {
+  return s->imag_stability > 0.0 && omega_max > 0.0 ? s->imag_stability / omega_max : 0.0;
+}
+
+/* A round step just within limit: its leading digit, rounded down. */
+static double round_down(double limit) {
+  double decade = pow(10.0, floor(log10(limit)));
+  return floor(limit / decade) * decade;
+}
+
+int ttb_integrate_check_omega(const ttb_integrate_opts *o, double omega_max, const char *label,
+                              ttb_error *err) {
+  double limit = ttb_stepper_stable_dt(o->method, omega_max);
+  if (!(limit > 0.0) || o->dt <= limit) return 0;
+  return ttb_fail(err, TTB_EINVAL,
+                  "%s: --method %s --dt %g s is beyond the method's stability limit %.4g s "
+                  "(dt omega <= %.4g) for the fastest mode at the initial state, omega_max = "
+                  "%.6g rad/s (%.6g Hz): the run would blow up; use --dt %g or less, or "
+                  "--method dopri5 or bdf",
+                  label, o->method->name, o->dt, limit, o->method->imag_stability, omega_max,
+                  omega_max / (2.0 * 3.14159265358979323846), round_down(limit));
 }
 
 /* The span must be finite, and the steps and outputs it asks for countable. */
@@ -372,10 +418,11 @@ static int check_span(const ttb_system *sys, double t0, double t_end, const ttb_
   if (!(span <= TTB_SPAN_MAX))
     return ttb_fail(err, TTB_EINVAL, "%s: end time %g s: a run longer than %g s is not possible "
                     "(is a speed or a length zero?)", ttb_system_label(sys), t_end, TTB_SPAN_MAX);
-  if (!o->method->adaptive && !(span / o->dt <= (double)o->max_steps))
+  if (!o->method->adaptive && !(span / o->dt <= (double)ttb_integrate_max_steps(o)))
     return ttb_fail(err, TTB_EINVAL,
-                    "%s: step --dt %g s over %g s is %.3g steps, more than the limit of %ld",
-                    ttb_system_label(sys), o->dt, span, span / o->dt, o->max_steps);
+                    "%s: step --dt %g s over %g s is %.3g steps, more than the limit of %ld "
+                    "(--max-steps)",
+                    ttb_system_label(sys), o->dt, span, span / o->dt, ttb_integrate_max_steps(o));
   if (o->method->adaptive && o->dt > 0.0 && !(o->dt >= 1e-12 * span))
     return ttb_fail(err, TTB_EINVAL, "%s: first step --dt %g s is below 1e-12 of the run (%g s)",
                     ttb_system_label(sys), o->dt, span);
@@ -398,7 +445,8 @@ static int schedule_outputs(driver *d, ttb_error *err) {
     return 0;
   }
   /* steps per output: at most the steps of the run, which the checks bound */
-  d->out_every = (long)fmin(floor(o->out_dt / o->dt + 0.5), (double)o->max_steps + 1);
+  d->out_every =
+      (long)fmin(floor(o->out_dt / o->dt + 0.5), (double)ttb_integrate_max_steps(o) + 1);
   if (d->out_every < 1 || fabs(d->out_every * o->dt - o->out_dt) > 1e-9 * o->out_dt) {
     d->out_every = 0; /* not on the step grid: interpolated (the stepper's dense output) */
     d->nout = count_intervals(d->t_end - d->t0, o->out_dt);
@@ -416,7 +464,7 @@ int ttb_integrate(const ttb_system *sys, double t0, const double *x0, double t_e
   driver d;
   double *buf, *x, *xnew, *k1, *knew, *xerr, *work, *tmp;
   double t = t0, h, tnew, h_min, h_max;
-  long steps = 0, attempts = 0, rejected = 0, nsteps = 0;
+  long steps = 0, attempts = 0, rejected = 0, nsteps = 0, max_steps = ttb_integrate_max_steps(o);
   control ctl;
   ttb_crossings cross;
   int rc;
@@ -465,11 +513,8 @@ int ttb_integrate(const ttb_system *sys, double t0, const double *x0, double t_e
 
   while (t < t_end) {
     double h_next = h;
-    if (attempts++ >= o->max_steps) {
-      rc = ttb_fail(err, TTB_EMAXSTEP,
-                    "%s: %ld steps reached at t = %.10g s before t_end = %g s; raise the "
-                    "step limit or the step size",
-                    ttb_system_label(sys), o->max_steps, t, t_end);
+    if (attempts++ >= max_steps) {
+      rc = fail_max_steps(&d, max_steps, t, h);
       goto done;
     }
     if (!s->adaptive) {

@@ -1,4 +1,6 @@
 #define _POSIX_C_SOURCE 200809L /* fnmatch */
+/* ttb_modes.c: natural frequencies about a static state (dense LAPACK), the
+   count of unstable ones, coordinates by pattern. */
 #include "ttb_modes.h"
 
 #include "ttb_dense.h"
@@ -55,6 +57,20 @@ done:
   free(K);
   free(pos);
   return rc;
+}
+
+double ttb_modes_unstable_below(int n, const double *omega2) {
+  double big = 0.0;
+  int i;
+  for (i = 0; i < n; ++i) big = fmax(big, fabs(omega2[i]));
+  return -TTB_MODES_NEGATIVE_RTOL * big;
+}
+
+int ttb_modes_unstable(int n, const double *omega2) {
+  double below = ttb_modes_unstable_below(n, omega2);
+  int i, count = 0;
+  for (i = 0; i < n; ++i) count += omega2[i] < below;
+  return count;
 }
 
 int ttb_coords_matching(const ttb_model *m, const char *patterns, int *idx, ttb_error *err) {

@@ -32,5 +32,7 @@ static void rk4_dense(int n, double theta, double h, const double *x, const doub
   for (i = 0; i < n; i++) xout[i] = h00 * x[i] + h * h10 * k1[i] + h01 * xnew[i] + h * h11 * knew[i];
 }
 
-static const ttb_stepper_type rk4_type = {"rk4", 4, 0, 4, rk4_step, rk4_dense, NULL};
+/* |h omega| <= 2 sqrt(2): where |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 on z = i h omega. */
+static const ttb_stepper_type rk4_type = {"rk4",     4,    0, 4, rk4_step, rk4_dense,
+                                          NULL,      2.8284271247461903};
 const ttb_stepper_type *const ttb_rk4 = &rk4_type;

@@ -76,6 +76,10 @@ struct ttb_stepper_type {
   int (*integrate)(const ttb_system *sys, double t0, const double *x0, double t_end,
                    const ttb_integrate_opts *o, ttb_output_fn out, void *ctx,
                    ttb_integrate_stats *stats, ttb_error *err);
+  /* A fixed-step method: stable for an undamped mode of frequency omega
+     while h omega is at most this (its stability interval on the imaginary
+     axis); 0 for an adaptive one, whose error control limits the step. */
+  double imag_stability;
 };
 
 /* The crossings of the event functions (ttb_integrate.h) during one

@@ -5,7 +5,7 @@ target_link_libraries(ttb_simulate PUBLIC ttb_app)
 target_include_directories(ttb_simulate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
   ${CMAKE_SOURCE_DIR}/generated)
 
-foreach(name moving_force sweep_fryba three_mass rk4_order energy input hertz_drop modal_bridge)
+foreach(name moving_force sweep_fryba three_mass rk4_order rk4_stability energy input hertz_drop modal_bridge)
   add_executable(test_${name} test_${name}.c)
   target_link_libraries(test_${name} PRIVATE ttb_simulate)
   add_test(NAME model_${name} COMMAND test_${name})
