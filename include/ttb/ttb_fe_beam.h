@@ -52,10 +52,12 @@ typedef struct ttb_fe_modes {
 } ttb_fe_modes;
 
 /* The n lowest modes of b. TTB_EINVAL naming the item for a span, EI or mu
-   that is not positive and finite, elements outside 1 .. 1000, n beyond
-   the unknowns, an elastic support with a negative or non-finite stiffness,
-   or supports that leave the beam free to move as a rigid body;
-   TTB_ENOMEM. */
+   that is not positive and finite or beyond the bridges the method is for
+   (spans 0.5 to 1000 m, EI 1e4 to 1e15 N m^2, mu 1 to 1e6 kg/m), elements
+   outside 1 .. 1000, more than 5792 unknowns (2 per node: the dense
+   eigensolver's 1 GiB; refused before anything is allocated), n beyond the
+   unknowns, an elastic support with a stiffness outside [0, 1e15], or
+   supports that leave the beam free to move as a rigid body; TTB_ENOMEM. */
 int ttb_fe_beam_modes(const ttb_fe_beam *b, int n, ttb_fe_modes *out, ttb_error *err);
 void ttb_fe_modes_free(ttb_fe_modes *md);
 

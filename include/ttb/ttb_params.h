@@ -12,6 +12,12 @@
 extern "C" {
 #endif
 
+/* The finite number that fills all of s (strtod's syntax) into *v: 0, or -1
+   for no number, text after it, one beyond the range of a double, or one
+   that underflows to zero. A small number that rounds to a subnormal double
+   (1e-308) is a number: strtod's ERANGE is no error then. */
+int ttb_parse_number(const char *s, double *v);
+
 /* p[0..np) = the model's defaults. */
 void ttb_params_defaults(const ttb_model *m, double *p);
 

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ttb_fs.h"
+#include "ttb_params.h"
 #include "ttb_shipped.h"
 
 int ttb_cli_usage(const char *fmt, const char *arg) {
@@ -28,10 +29,7 @@ int ttb_cli_help(int argc, char **argv, const char *usage) {
 }
 
 int ttb_cli_number(const char *opt, const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v)) {
+  if (ttb_parse_number(s, v)) {
     fprintf(stderr, "ttb: %s expects a number, got '%s'\n", opt, s);
     return -1;
   }

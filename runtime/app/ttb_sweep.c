@@ -101,14 +101,12 @@ static int decimals(const char *t) {
 
 /* A finite number filling text[0..len), for the spec's message. */
 static int number(const char *spec, const char *text, size_t len, double *v, ttb_error *err) {
-  char buf[128], *end;
+  char buf[128];
   if (len == 0) return ttb_fail(err, TTB_EINVAL, "--vary %s: an empty value", spec);
   if (len >= sizeof buf) len = sizeof buf - 1;
   memcpy(buf, text, len);
   buf[len] = '\0';
-  errno = 0;
-  *v = strtod(buf, &end);
-  if (end == buf || *end != '\0' || errno == ERANGE || !isfinite(*v))
+  if (ttb_parse_number(buf, v))
     return ttb_fail(err, TTB_EINVAL, "--vary %s: '%s' is not a finite number", spec, buf);
   return 0;
 }

@@ -25,9 +25,9 @@ static const char usage[] =
     "  elements, Hermite cubics, consistent mass; LAPACK's generalised eigensolver), written\n"
     "  as OUT/modes.csv and OUT/shapes.csv, the files ttb run --modes NAME=modes.csv,\n"
     "  shapes.csv reads (docs/bridges.md). The beam starts at x = 0 at the first support.\n"
-    "  --spans L1,L2,...  span lengths [m] (up to 100 spans)\n"
-    "  --EI EI            bending stiffness [N m^2]\n"
-    "  --mu MU            mass per length [kg/m]\n"
+    "  --spans L1,L2,...  span lengths [m] (up to 100 spans, each 0.5 to 1000 m)\n"
+    "  --EI EI            bending stiffness [N m^2] (1e4 to 1e15)\n"
+    "  --mu MU            mass per length [kg/m] (1 to 1e6)\n"
     "  --supports S,...   one per support from x = 0 (spans + 1 of them; default all pinned):\n"
     "                       pinned, fixed, free, elastic:KV[:KR] (vertical stiffness KV\n"
     "                       [N/m], rotational KR [N m/rad], default 0)\n"
@@ -36,7 +36,8 @@ static const char usage[] =
     "  --rayleigh Z:F1:F2 Rayleigh damping C = a M + b K with the ratio Z at F1 and F2 Hz:\n"
     "                     zeta_j = a / (2 w_j) + b w_j / 2, a = 2 Z w1 w2 / (w1 + w2),\n"
     "                     b = 2 Z / (w1 + w2) (instead of --zeta)\n"
-    "  --elements E       per span (default 50; the frequencies err by about\n"
+    "  --elements E       per span (default 50; at most 5792 unknowns, 2 per node, in all;\n"
+  "                     the frequencies err by about\n"
     "                     (beta l)^4 / 1440, beta l = pi / elements per half-wave)\n"
     "  --lines R,L        rail lines over the deck (default R,L: the shipped models')\n"
     "  --dx H             spacing of the shape samples [m] (default: the shortest span / 400)\n"
@@ -156,8 +157,8 @@ static int parse(int argc, char **argv, options *o) {
       char text[128];
       snprintf(text, sizeof text, "%s", v);
       for (char *c = text; *c; c++) if (*c == ':') *c = ',';
-      if (numbers(text, z, 3) != 3 || !(z[1] > 0 && z[2] > z[1]))
-        return ttb_cli_usage("--rayleigh takes ZETA:F1:F2, 0 < F1 < F2 [Hz], got '%s'", v);
+      if (numbers(text, z, 3) != 3 || !(z[1] > 0 && z[2] > z[1] && z[2] <= 1e5))
+        return ttb_cli_usage("--rayleigh takes ZETA:F1:F2, 0 < F1 < F2 <= 1e5 [Hz], got '%s'", v);
       o->zeta = z[0], o->f1 = z[1], o->f2 = z[2], o->rayleigh = 1;
     } else if (strcmp(a, "--lines") == 0) {
       if (lines(v, o))

@@ -63,6 +63,12 @@ static const char *const col_name[] = {"mode", "f", "m", "zeta"};
 static const char *const col_unit[] = {"", "Hz", "kg", "1"};
 static const char *const col_what[] = {"number", "natural frequency", "modal mass",
                                        "damping ratio"};
+/* The range of each value: a bridge's modes lie between a slow swing and
+   the kilohertz of its rails; beyond these the modal stiffness
+   (2 pi f)^2 m is 0 or beyond a double to the solvers, and the run fails
+   for a cause it cannot name. Shapes scaled to 1 give masses of about half
+   the deck's; mass-normalised ones 1 kg. */
+static const double col_lo[] = {0, 1e-3, 1e-3, 0}, col_hi[] = {0, 1e5, 1e12, 1};
 
 /* Column i of the modes file in t, or TTB_EINVAL naming the header. */
 static int column(const ttb_table *t, int i, ttb_error *err) {
@@ -113,6 +119,12 @@ static int read_modes(ttb_instance *in, const bridge *b, const char *path, int *
         rc = ttb_fail(err, TTB_EINVAL, "%s: %s %.10g%s%s %s", ttb_table_where(&t, r, c[i], where,
                       sizeof where), col_what[i], v[i], i < 3 ? " " : "", i < 3 ? col_unit[i] : "",
                       i < 3 ? "must be positive" : "must lie in [0, 1)");
+        goto done;
+      }
+      if (i < 3 && !(v[i] >= col_lo[i] && v[i] <= col_hi[i])) {
+        rc = ttb_fail(err, TTB_EINVAL, "%s: %s %.10g %s is beyond what a bridge's mode can be: "
+                      "give %g to %g %s", ttb_table_where(&t, r, c[i], where, sizeof where),
+                      col_what[i], v[i], col_unit[i], col_lo[i], col_hi[i], col_unit[i]);
         goto done;
       }
       snprintf(pname, sizeof pname, "%s_%s%ld", b->name, col_name[i], r + 1);

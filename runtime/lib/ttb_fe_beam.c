@@ -19,28 +19,68 @@ double ttb_fe_beam_length(const ttb_fe_beam *b) {
   return L;
 }
 
-static int positive(double v) { return v > 0 && isfinite(v); }
+/* The bridges the method is for: spans of a culvert to a long viaduct's, a
+   deck's stiffness and mass from a footbridge's to a heavy railway box's
+   (and well beyond both). Outside them the frequencies leave what a
+   bridge's modes can be (the modes file's range, ttb_bridge_modes.c) or a
+   double, and the eigensolver's failure would not say why. */
+#define SPAN_MIN 0.5     /* m */
+#define SPAN_MAX 1000.0  /* m */
+#define EI_MIN 1e4       /* N m^2 */
+#define EI_MAX 1e15      /* N m^2 */
+#define MU_MIN 1.0       /* kg/m */
+#define MU_MAX 1e6       /* kg/m */
+#define SUPPORT_MAX 1e15 /* N/m, N m/rad: beyond, a support is fixed */
+/* The dense eigensolver holds four ndof x ndof matrices: at most 1 GiB. */
+#define DOF_MAX 5792
+
+static int within(double v, double lo, double hi) { return v >= lo && v <= hi; }
+
+/* The size of the dense problem up front, with the elements that fit. */
+static int check_size(const ttb_fe_beam *b, ttb_error *err) {
+  double ndof = 2.0 * ((double)b->nspan * b->elements + 1);
+  if (ndof <= DOF_MAX) return 0;
+  return ttb_fail(err, TTB_EINVAL,
+                  "%d spans x %d elements per span are %.0f unknowns: the dense eigensolver "
+                  "would need %.3g GB for them; at most %d unknowns (--elements %d or fewer "
+                  "for %d spans)",
+                  b->nspan, b->elements, ndof, 4 * 8 * ndof * ndof / 1e9, DOF_MAX,
+                  (DOF_MAX / 2 - 1) / b->nspan, b->nspan);
+}
 
 static int check(const ttb_fe_beam *b, ttb_error *err) {
   int s;
   if (b->nspan < 1 || b->nspan > MAX_SPANS)
     return ttb_fail(err, TTB_EINVAL, "%d spans: give 1 to %d", b->nspan, MAX_SPANS);
-  for (s = 0; s < b->nspan; s++)
-    if (!positive(b->span[s]))
+  for (s = 0; s < b->nspan; s++) {
+    if (!(b->span[s] > 0 && isfinite(b->span[s])))
       return ttb_fail(err, TTB_EINVAL, "span %d: length %g m must be positive", s + 1, b->span[s]);
-  if (!positive(b->EI)) return ttb_fail(err, TTB_EINVAL, "EI = %g N m^2 must be positive", b->EI);
-  if (!positive(b->mu)) return ttb_fail(err, TTB_EINVAL, "mu = %g kg/m must be positive", b->mu);
+    if (!within(b->span[s], SPAN_MIN, SPAN_MAX))
+      return ttb_fail(err, TTB_EINVAL, "span %d: length %g m is beyond the bridges this method "
+                      "is for: give %g to %g m", s + 1, b->span[s], SPAN_MIN, SPAN_MAX);
+  }
+  if (!(b->EI > 0 && isfinite(b->EI)))
+    return ttb_fail(err, TTB_EINVAL, "EI = %g N m^2 must be positive", b->EI);
+  if (!within(b->EI, EI_MIN, EI_MAX))
+    return ttb_fail(err, TTB_EINVAL, "EI = %g N m^2 is beyond the bridges this method is for: "
+                    "give %g to %g N m^2", b->EI, EI_MIN, EI_MAX);
+  if (!(b->mu > 0 && isfinite(b->mu)))
+    return ttb_fail(err, TTB_EINVAL, "mu = %g kg/m must be positive", b->mu);
+  if (!within(b->mu, MU_MIN, MU_MAX))
+    return ttb_fail(err, TTB_EINVAL, "mu = %g kg/m is beyond the bridges this method is for: "
+                    "give %g to %g kg/m", b->mu, MU_MIN, MU_MAX);
   if (b->elements < 1 || b->elements > MAX_ELEMENTS)
     return ttb_fail(err, TTB_EINVAL, "%d elements per span: give 1 to %d", b->elements,
                     MAX_ELEMENTS);
   for (s = 0; s <= b->nspan; s++) {
     const ttb_support *u = &b->support[s];
-    if (u->kind == TTB_ELASTIC && !(u->k_v >= 0 && isfinite(u->k_v) && u->k_r >= 0 &&
-                                    isfinite(u->k_r)))
+    if (u->kind == TTB_ELASTIC &&
+        !(within(u->k_v, 0, SUPPORT_MAX) && within(u->k_r, 0, SUPPORT_MAX)))
       return ttb_fail(err, TTB_EINVAL, "support %d: the stiffnesses %g N/m and %g N m/rad must "
-                      "be finite and not negative", s + 1, u->k_v, u->k_r);
+                      "lie in [0, %g] (a stiffer support is fixed)", s + 1, u->k_v, u->k_r,
+                      SUPPORT_MAX);
   }
-  return 0;
+  return check_size(b, err);
 }
 
 /* Whether the supports leave a rigid motion w = a + b x free: they hold it
