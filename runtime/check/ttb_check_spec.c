@@ -41,6 +41,43 @@ static void positive(lua_State *L, const char *key, double v, const char *meanin
   if (!(v > 0.0)) ttb_sandbox_raise(L, "bridge: %s = %g must be positive (%s)", key, v, meaning);
 }
 
+/* The bridges the check's method is for (the HSLM-A model of a simply
+   supported span, EN 1991-2 6.4.6): outside them the modes are not a
+   railway bridge's, and the crossings' steps (set by the top mode, 9 n_0
+   or more) would run without end. */
+#define SPAN_MIN 2.0     /* m */
+#define SPAN_MAX 1000.0  /* m */
+#define EI_MIN 1e6       /* N m^2 */
+#define EI_MAX 1e14      /* N m^2 */
+#define MASS_MIN 100.0   /* kg/m */
+#define MASS_MAX 1e6     /* kg/m */
+#define N0_MAX 100.0     /* Hz: Figure 6.10's upper limit is 33 Hz at 4 m */
+#define CROSSINGS_MAX 20000 /* speeds times trains */
+
+static void within(lua_State *L, const char *key, double v, double lo, double hi,
+                   const char *meaning) {
+  if (!(v >= lo && v <= hi))
+    ttb_sandbox_raise(L, "bridge: %s = %g is beyond the bridges the check is for: give %g to %g "
+                      "(%s)", key, v, lo, hi, meaning);
+}
+
+/* The first frequency and the number of crossings, of the bridge read. */
+static void bound_work(lua_State *L, const ttb_bridge *b) {
+  double n0 = ttb_en_frequency(1, b->span, b->EI, b->mass);
+  double speeds = floor((1.2 * b->line_speed - b->lowest_speed) / b->speed_step) + 1;
+  double crossings = speeds * (b->coupled ? 1 : TTB_HSLM_TRAINS);
+  if (!(n0 <= N0_MAX))
+    ttb_sandbox_raise(L, "bridge: span = %g m, EI = %g N m^2 and mass = %g kg/m give n_0 = %.4g "
+                      "Hz, beyond the %g Hz of any railway span (Figure 6.10 of EN 1991-2 ends "
+                      "at 33 Hz): is EI in N m^2 and mass in kg/m?", b->span, b->EI, b->mass, n0,
+                      N0_MAX);
+  if (crossings > CROSSINGS_MAX)
+    ttb_sandbox_raise(L, "bridge: speed_step = %g km/h gives %.0f speeds, %.0f crossings with %d "
+                      "train%s, more than %d: a larger speed_step", b->speed_step, speeds,
+                      crossings, b->coupled ? 1 : TTB_HSLM_TRAINS, b->coupled ? "" : "s",
+                      CROSSINGS_MAX);
+}
+
 static const char *text(lua_State *L, const char *key, const char *def) {
   int t = lua_getfield(L, 1, key);
   const char *s = def;
@@ -85,7 +122,9 @@ static int l_bridge(lua_State *L) {
   positive(L, "lowest_speed", b->lowest_speed, "the lowest speed checked [km/h]");
   b->speed_step = number(L, "speed_step", "the speed step [km/h]", 0, 1.8);
   positive(L, "speed_step", b->speed_step, "the speed step [km/h]");
-  if (b->span > 1000.0) ttb_sandbox_raise(L, "bridge: span = %g m is beyond a railway span", b->span);
+  within(L, "span", b->span, SPAN_MIN, SPAN_MAX, "the span L [m]");
+  within(L, "EI", b->EI, EI_MIN, EI_MAX, "the bending stiffness [N m^2]");
+  within(L, "mass", b->mass, MASS_MIN, MASS_MAX, "the mass per length [kg/m]");
   if (b->line_speed > 1000.0) ttb_sandbox_raise(L, "bridge: line_speed = %g km/h is beyond any train", b->line_speed);
   if (!(b->lowest_speed < 1.2 * b->line_speed))
     ttb_sandbox_raise(L, "bridge: lowest_speed = %g km/h must lie below 1.2 x line_speed = %g km/h",
@@ -115,6 +154,7 @@ static int l_bridge(lua_State *L) {
     ttb_sandbox_raise(L, "bridge: vehicles '%.64s' is \"moving_forces\" (axle loads) or \"coupled\" "
                       "(vehicle models of the trains)", s);
   b->coupled = strcmp(s, "coupled") == 0;
+  bound_work(L, b);
   return 0;
 }
 
