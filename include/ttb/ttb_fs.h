@@ -30,6 +30,11 @@ int ttb_atomic_open(ttb_atomic *a, const char *path, ttb_error *err);
    target. On any failure the temporary file is removed and the target left as
    it was. a is released either way. */
 int ttb_atomic_commit(ttb_atomic *a, ttb_error *err);
+/* The cause of an earlier failed write on fp (ferror set), which the stream
+   keeps no record of: the errno of flushing it again and writing a byte to
+   its file now (a full disk is full still: ENOSPC, "No space left on
+   device"), EIO when that succeeds. For a file about to be discarded. */
+int ttb_write_error(FILE *fp);
 
 /* Closes and removes the temporary file; the target is untouched. */
 void ttb_atomic_abort(ttb_atomic *a);

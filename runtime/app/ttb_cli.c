@@ -76,6 +76,13 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
   return ttb_cli_number(opt, value, num) ? TTB_EXIT_USAGE : 1;
 }
 
+const char *ttb_cli_folder(const char *opt, const char *value) {
+  if (*value) return value;
+  fprintf(stderr, "ttb: %s takes a folder, got an empty name ('')\n(ttb --help for usage)\n",
+          opt);
+  return NULL;
+}
+
 int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs,
                          ttb_setlist *modes) {
   const char *eq = strchr(value, '='), *comma = eq ? strchr(eq, ',') : NULL;

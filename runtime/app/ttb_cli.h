@@ -35,6 +35,11 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
   "                     stiff mode holds down; 1e8 for rk4)\n"                            \
   "  --out-dt D         output interval [s] (rk4: a multiple of --dt)\n"
 
+/* The folder of option opt (--out): value, or NULL (printed, a usage error)
+   when it is empty, which would name the current folder's parent or the
+   root once a file name is joined to it. */
+const char *ttb_cli_folder(const char *opt, const char *value);
+
 /* Opens a shipped model or a model file; prints and returns -1 on failure. */
 int ttb_cli_open(const char *arg, ttb_model_handle *h);
 /* Parameter overrides "name=value", from --set arguments and --set-file

@@ -164,7 +164,9 @@ static int parse(int argc, char **argv, options *o) {
       if (lines(v, o))
         return ttb_cli_usage("--lines takes up to 16 names (letters, digits, _), got '%s'", v);
     } else if (strcmp(a, "--dx") == 0) rc = ttb_cli_number(a, v, &o->dx);
-    else if (strcmp(a, "--out") == 0) o->out = v;
+    else if (strcmp(a, "--out") == 0) {
+      if (!(o->out = ttb_cli_folder(a, v))) return TTB_EXIT_USAGE;
+    }
     else return ttb_cli_usage("unknown option %s", a);
   }
   if (rc) return TTB_EXIT_USAGE;

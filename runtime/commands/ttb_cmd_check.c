@@ -69,7 +69,7 @@ static int parse(int argc, char **argv, args *a) {
       a->o.user_atol |= strcmp(o, "--atol") == 0;
       i++;
     } else if (strcmp(o, "--out") == 0) {
-      a->out = argv[++i];
+      if (!(a->out = ttb_cli_folder(o, argv[++i]))) return TTB_EXIT_USAGE;
     } else if (strcmp(o, "--vehicles") == 0) {
       a->vehicles = argv[++i];
       if (strcmp(a->vehicles, "moving_forces") != 0 && strcmp(a->vehicles, "coupled") != 0)

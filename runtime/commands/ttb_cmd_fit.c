@@ -56,8 +56,10 @@ int ttb_cmd_fit(int argc, char **argv) {
   for (i = 0; i < argc; i++) {
     if (strcmp(argv[i], "--check-gradient") == 0) gradient = 1;
     else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
-    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out_dir = argv[++i];
-    else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = atoi(argv[++i]);
+    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+      if (!(out_dir = ttb_cli_folder(argv[i], argv[i + 1]))) return TTB_EXIT_USAGE;
+      i++;
+    } else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = atoi(argv[++i]);
     else if (argv[i][0] != '-' && !file) file = argv[i];
     else {
       fprintf(stderr, "ttb fit: unexpected argument '%s'\n%s", argv[i], usage);

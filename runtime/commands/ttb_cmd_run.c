@@ -52,8 +52,9 @@ static int parse(int argc, char **argv, ttb_run_opts *o, ttb_setlist *sets, ttb_
       ttb_setlist_add(sets, argv[i + 1]);
     else if (strcmp(a, "--set-file") == 0) {
       if (ttb_setlist_read(sets, argv[i + 1])) return EXIT_FAILURE;
-    } else if (strcmp(a, "--out") == 0)
-      o->out_dir = argv[i + 1];
+    } else if (strcmp(a, "--out") == 0) {
+      if (!(o->out_dir = ttb_cli_folder(a, argv[i + 1]))) return TTB_EXIT_USAGE;
+    }
     else if (strcmp(a, "--plot") == 0) {
       o->plot = argv[i + 1];
       o->no_plot = strcmp(o->plot, "none") == 0;

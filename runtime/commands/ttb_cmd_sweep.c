@@ -110,8 +110,9 @@ static int parse(int argc, char **argv, args *a) {
       else if (strcmp(o, "--set") == 0) used = ttb_setlist_add(&a->sets, val);
       else if (strcmp(o, "--set-file") == 0) {
         if (ttb_setlist_read(&a->sets, val)) return EXIT_FAILURE;
-      } else if (strcmp(o, "--out") == 0) a->out = val;
-      else if (strcmp(o, "--irregularity") == 0) {
+      } else if (strcmp(o, "--out") == 0) {
+        if (!(a->out = ttb_cli_folder(o, val))) return TTB_EXIT_USAGE;
+      } else if (strcmp(o, "--irregularity") == 0) {
         if (a->irregularity) return ttb_cli_usage("%s", "--irregularity is given twice");
         a->irregularity = val;
       }

@@ -93,10 +93,19 @@ int ttb_atomic_open(ttb_atomic *a, const char *path, ttb_error *err) {
   return 0;
 }
 
+int ttb_write_error(FILE *fp) {
+  int e;
+  clearerr(fp);
+  errno = 0;
+  if (fflush(fp) == 0 && write(fileno(fp), "\n", 1) == 1) return EIO;
+  e = errno;
+  return e ? e : EIO;
+}
+
 int ttb_atomic_commit(ttb_atomic *a, ttb_error *err) {
   int e = 0, rc = 0;
   if (ferror(a->fp))
-    e = EIO;
+    e = ttb_write_error(a->fp);
   else if (fflush(a->fp) != 0 || fsync(fileno(a->fp)) != 0)
     e = errno;
   if (fclose(a->fp) != 0 && !e) e = errno;

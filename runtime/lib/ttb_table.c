@@ -69,6 +69,38 @@ static int blank(const char *s) {
   return *s == '\0' || *s == '#';
 }
 
+/* The next line of fp into *buf (grown as needed), its end dropped: a line
+   ends at LF, CR LF or a lone CR (old Mac files), so a CR-only file is read
+   line by line instead of as one line. Its length, or -1 at the end of the
+   file; -2 out of memory. */
+static long read_line(FILE *fp, char **buf, size_t *cap) {
+  size_t n = 0;
+  int c;
+  while ((c = getc_unlocked(fp)) != EOF && c != '\n') {
+    if (c == '\r') {
+      if ((c = getc_unlocked(fp)) != '\n' && c != EOF) ungetc(c, fp);
+      break;
+    }
+    if (n + 2 > *cap) {
+      size_t nc = *cap ? 2 * *cap : 256;
+      char *b = realloc(*buf, nc);
+      if (!b) return -2;
+      *buf = b, *cap = nc;
+    }
+    (*buf)[n++] = (char)c;
+  }
+  if (n == 0 && c == EOF) return -1;
+  if (!*buf && !(*buf = malloc(*cap = 256))) return -2;
+  (*buf)[n] = '\0';
+  return (long)n;
+}
+
+/* A UTF-8 byte-order mark (EF BB BF) that some spreadsheets put before the
+   header: skipped, so that the first column's name is its name. */
+static const char *after_bom(const char *line) {
+  return strncmp(line, "\xEF\xBB\xBF", 3) == 0 ? line + 3 : line;
+}
+
 int ttb_table_read(const char *path, ttb_table *t, ttb_error *err) {
   FILE *fp;
   char *buf = NULL;
@@ -84,19 +116,25 @@ int ttb_table_read(const char *path, ttb_table *t, ttb_error *err) {
     return ttb_fail(err, TTB_ENOMEM, "out of memory");
   }
   for (;;) {
-    ssize_t len = getline(&buf, &cap, fp);
+    long len = read_line(fp, &buf, &cap);
+    const char *line;
     int n;
+    if (len == -2) {
+      rc = ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+      break;
+    }
     if (len < 0) break;
     lineno++;
+    line = lineno == 1 ? after_bom(buf) : buf;
     if (!text_line(buf, (size_t)len)) {
       rc = ttb_fail(err, TTB_EINVAL, "%s:%ld: not a line of text (a NUL or control byte): is this a CSV file?",
                     path, lineno);
       break;
     }
-    if (blank(buf)) continue;
-    n = count_fields(buf);
+    if (blank(line)) continue;
+    n = count_fields(line);
     if (!t->header) {
-      if (!(t->header = calloc((size_t)n, sizeof(char *))) || split(buf, n, t->header)) {
+      if (!(t->header = calloc((size_t)n, sizeof(char *))) || split(line, n, t->header)) {
         rc = ttb_fail(err, TTB_ENOMEM, "out of memory");
         break;
       }
@@ -135,7 +173,7 @@ int ttb_table_read(const char *path, ttb_table *t, ttb_error *err) {
       t->line = l;
       cap_rows = nc;
     }
-    if (split(buf, n, t->field + t->nrow * t->ncol)) {
+    if (split(line, n, t->field + t->nrow * t->ncol)) {
       rc = ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
       break;
     }

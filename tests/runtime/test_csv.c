@@ -1,15 +1,21 @@
 /*
  * test_csv.c: the time-history CSV and the atomic-replace helper: a committed
  * file has the expected header and values, an aborted write leaves the old
- * file byte for byte, and no temporary file stays behind.
+ * file byte for byte, and no temporary file stays behind; a failed write's
+ * cause (a full device, /dev/full) is found again; the CSV reader reads a
+ * table with LF, CR LF or CR-only line ends, and with a UTF-8 byte-order
+ * mark, as the same table.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
+#include <errno.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "test_util.h"
 #include "ttb_csv.h"
 #include "ttb_fs.h"
+#include "ttb_table.h"
 
 static long read_file(const char *path, char *buf, long size) {
   FILE *fp = fopen(path, "rb");
@@ -97,6 +103,59 @@ static void test_atomic(const char *dir, const char *path) {
   CHECK_CONTAINS(err.msg, bad);
 }
 
+/* A stream on a full device fails its writes; ttb_write_error names ENOSPC. */
+static void test_write_error(void) {
+  FILE *fp = fopen("/dev/full", "w");
+  char block[8192];
+  int i;
+  if (!fp) {
+    printf("no /dev/full here: write-error test skipped\n");
+    return;
+  }
+  memset(block, 'x', sizeof block);
+  for (i = 0; i < 16; i++) fwrite(block, 1, sizeof block, fp);
+  CHECK(ferror(fp));
+  CHECK_INT(ttb_write_error(fp), ENOSPC);
+  fclose(fp);
+}
+
+/* The table of text written to path, read back: its header and fields joined. */
+static void read_joined(const char *path, const char *text, char *out, size_t size) {
+  ttb_table t;
+  ttb_error err;
+  FILE *fp = fopen(path, "wb");
+  long r;
+  int c;
+  out[0] = '\0';
+  if (!fp) return;
+  fputs(text, fp);
+  fclose(fp);
+  CHECK_INT(ttb_table_read(path, &t, &err), TTB_OK);
+  if (t.ncol == 0) return;
+  for (c = 0; c < t.ncol; c++) snprintf(out + strlen(out), size - strlen(out), "%s|", t.header[c]);
+  for (r = 0; r < t.nrow; r++)
+    for (c = 0; c < t.ncol; c++)
+      snprintf(out + strlen(out), size - strlen(out), "%ld:%s|", t.line[r],
+               ttb_table_text(&t, r, c));
+  ttb_table_free(&t);
+}
+
+static void test_line_ends(const char *dir) {
+  char path[512], lf[512], other[512];
+  snprintf(path, sizeof path, "%s/ends.csv", dir);
+  read_joined(path, "# comment\nx [m], y [m]\n0, 1\n\n2.5, -3\n", lf, sizeof lf);
+  CHECK(strcmp(lf, "x [m]|y [m]|3:0|3:1|5:2.5|5:-3|") == 0);
+  read_joined(path, "# comment\r\nx [m], y [m]\r\n0, 1\r\n\r\n2.5, -3\r\n", other,
+              sizeof other);
+  CHECK(strcmp(other, lf) == 0);
+  read_joined(path, "# comment\rx [m], y [m]\r0, 1\r\r2.5, -3", other, sizeof other);
+  CHECK(strcmp(other, lf) == 0);
+  read_joined(path, "\xEF\xBB\xBF# comment\nx [m], y [m]\n0, 1\n\n2.5, -3\n", other,
+              sizeof other);
+  CHECK(strcmp(other, lf) == 0);
+  printf("line ends: %s\n", lf);
+}
+
 int main(void) {
   char path[512];
   ttb_error err;
@@ -107,5 +166,7 @@ int main(void) {
   snprintf(path, sizeof path, "%s", TEST_TMP "/write/a/b/h.csv");
   test_write(path);
   test_atomic(TEST_TMP "/atomic", TEST_TMP "/atomic/h.csv");
+  test_write_error();
+  test_line_ends(TEST_TMP "/write");
   return test_report("test_csv");
 }
