@@ -11,7 +11,9 @@
  *   M_e = mu l/420 [156 22l 54 -13l; 22l 4l^2 13l -3l^2; 54 13l 156 -22l; -13l -3l^2 -22l 4l^2]
  * (the consistent mass). A support holds w (pinned), w and theta (fixed),
  * neither (free), or is elastic: k_v [N/m] on w and k_r [N m/rad] on theta
- * added to K. K phi = omega^2 M phi is solved by LAPACK (dsygvd, ttb_dense.h).
+ * added to K. K phi = omega^2 M phi, banded (3 super-diagonals in the
+ * unknowns' order), is solved by LAPACK's dsbgvx and inverse iteration
+ * (ttb_band.h), in memory that grows with the unknowns.
  * The frequencies converge as l^4: omega_h / omega = 1 + (beta l)^4 / 1440
  * + ..., beta^4 = omega^2 mu / EI; with N elements to a half-wave of the
  * mode (beta l = pi / N) that is 6.8e-5 / N^4: 4e-7 at N = 20.
@@ -54,9 +56,9 @@ typedef struct ttb_fe_modes {
 /* The n lowest modes of b. TTB_EINVAL naming the item for a span, EI or mu
    that is not positive and finite or beyond the bridges the method is for
    (spans 0.5 to 1000 m, EI 1e4 to 1e15 N m^2, mu 1 to 1e6 kg/m), elements
-   outside 1 .. 1000, more than 5792 unknowns (2 per node: the dense
-   eigensolver's 1 GiB; refused before anything is allocated), n beyond the
-   unknowns, an elastic support with a stiffness outside [0, 1e15], or
+   outside 1 .. 1000, more than 50 000 unknowns (2 per node; the
+   eigensolver's time grows with their square), n beyond the unknowns or
+   shapes beyond 1 GB (n times the unknowns), an elastic support with a stiffness outside [0, 1e20], or
    supports that leave the beam free to move as a rigid body; TTB_ENOMEM. */
 int ttb_fe_beam_modes(const ttb_fe_beam *b, int n, ttb_fe_modes *out, ttb_error *err);
 void ttb_fe_modes_free(ttb_fe_modes *md);

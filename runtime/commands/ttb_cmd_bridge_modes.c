@@ -22,7 +22,8 @@
 static const char usage[] =
     "usage: ttb bridge-modes --spans L1,L2,... --EI EI --mu MU [options]\n"
     "  the natural modes of a continuous Euler-Bernoulli beam over several spans (finite\n"
-    "  elements, Hermite cubics, consistent mass; LAPACK's generalised eigensolver), written\n"
+    "  elements, Hermite cubics, consistent mass; LAPACK's banded generalised eigensolver\n"
+    "  dsbgvx and inverse iteration, memory growing with the unknowns), written\n"
     "  as OUT/modes.csv and OUT/shapes.csv, the files ttb run --modes NAME=modes.csv,\n"
     "  shapes.csv reads (docs/bridges.md). The beam starts at x = 0 at the first support.\n"
     "  --spans L1,L2,...  span lengths [m] (up to 100 spans, each 0.5 to 1000 m)\n"
@@ -36,7 +37,7 @@ static const char usage[] =
     "  --rayleigh Z:F1:F2 Rayleigh damping C = a M + b K with the ratio Z at F1 and F2 Hz:\n"
     "                     zeta_j = a / (2 w_j) + b w_j / 2, a = 2 Z w1 w2 / (w1 + w2),\n"
     "                     b = 2 Z / (w1 + w2) (instead of --zeta)\n"
-    "  --elements E       per span (default 50; at most 5792 unknowns, 2 per node, in all;\n"
+    "  --elements E       per span (default 50; at most 50000 unknowns, 2 per node, in all;\n"
   "                     the frequencies err by about\n"
     "                     (beta l)^4 / 1440, beta l = pi / elements per half-wave)\n"
     "  --lines R,L        rail lines over the deck (default R,L: the shipped models')\n"

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ttb_dense.h"
+#include "ttb_band.h"
 
 #define MAX_ELEMENTS 1000 /* per span */
 #define MAX_SPANS 100
@@ -30,23 +30,14 @@ double ttb_fe_beam_length(const ttb_fe_beam *b) {
 #define EI_MAX 1e15      /* N m^2 */
 #define MU_MIN 1.0       /* kg/m */
 #define MU_MAX 1e6       /* kg/m */
-#define SUPPORT_MAX 1e15 /* N/m, N m/rad: beyond, a support is fixed */
-/* The dense eigensolver holds four ndof x ndof matrices: at most 1 GiB. */
-#define DOF_MAX 5792
+#define SUPPORT_MAX 1e20 /* N/m, N m/rad: beyond, a support is fixed */
+#define BAND 3 /* super-diagonals of K and M: an element couples two nodes' (w, theta) */
+#define SHAPES_MAX 1.25e8 /* doubles of the modes' shapes, 1 GB */
+/* The banded reduction's time grows with the square of the unknowns:
+   40 002 (100 spans of 200 elements) take 30 s on a loaded 2-core machine. */
+#define UNKNOWNS_MAX 50000
 
 static int within(double v, double lo, double hi) { return v >= lo && v <= hi; }
-
-/* The size of the dense problem up front, with the elements that fit. */
-static int check_size(const ttb_fe_beam *b, ttb_error *err) {
-  double ndof = 2.0 * ((double)b->nspan * b->elements + 1);
-  if (ndof <= DOF_MAX) return 0;
-  return ttb_fail(err, TTB_EINVAL,
-                  "%d spans x %d elements per span are %.0f unknowns: the dense eigensolver "
-                  "would need %.3g GB for them; at most %d unknowns (--elements %d or fewer "
-                  "for %d spans)",
-                  b->nspan, b->elements, ndof, 4 * 8 * ndof * ndof / 1e9, DOF_MAX,
-                  (DOF_MAX / 2 - 1) / b->nspan, b->nspan);
-}
 
 static int check(const ttb_fe_beam *b, ttb_error *err) {
   int s;
@@ -72,6 +63,12 @@ static int check(const ttb_fe_beam *b, ttb_error *err) {
   if (b->elements < 1 || b->elements > MAX_ELEMENTS)
     return ttb_fail(err, TTB_EINVAL, "%d elements per span: give 1 to %d", b->elements,
                     MAX_ELEMENTS);
+  if (2.0 * ((double)b->nspan * b->elements + 1) > UNKNOWNS_MAX)
+    return ttb_fail(err, TTB_EINVAL, "%d spans x %d elements per span are %.0f unknowns, more "
+                    "than %d (the eigensolver's time grows with their square): --elements %d "
+                    "or fewer for %d spans", b->nspan, b->elements,
+                    2.0 * ((double)b->nspan * b->elements + 1), UNKNOWNS_MAX,
+                    (UNKNOWNS_MAX / 2 - 1) / b->nspan, b->nspan);
   for (s = 0; s <= b->nspan; s++) {
     const ttb_support *u = &b->support[s];
     if (u->kind == TTB_ELASTIC &&
@@ -80,7 +77,7 @@ static int check(const ttb_fe_beam *b, ttb_error *err) {
                       "lie in [0, %g] (a stiffer support is fixed)", s + 1, u->k_v, u->k_r,
                       SUPPORT_MAX);
   }
-  return check_size(b, err);
+  return 0;
 }
 
 /* Whether the supports leave a rigid motion w = a + b x free: they hold it
@@ -95,8 +92,10 @@ static int rigid(const ttb_fe_beam *b) {
   return !(nw >= 2 || (nw >= 1 && nth >= 1));
 }
 
-/* Adds element (node a, length l) into the full ndof x ndof K and M. */
-static void add_element(double *K, double *M, int ndof, int a, double l, double EI, double mu) {
+/* Adds element (node a, length l) into the banded K and M of the unknowns
+   (map: each degree of freedom's unknown, -1 where a support holds it). */
+static void add_element(double *K, double *M, const int *map, int a, double l, double EI,
+                        double mu) {
   const double k[4][4] = {{12, 6 * l, -12, 6 * l},
                           {6 * l, 4 * l * l, -6 * l, 2 * l * l},
                           {-12, -6 * l, 12, -6 * l},
@@ -109,8 +108,10 @@ static void add_element(double *K, double *M, int ndof, int a, double l, double 
   int r, c;
   for (r = 0; r < 4; r++)
     for (c = 0; c < 4; c++) {
-      K[(size_t)(2 * a + c) * ndof + 2 * a + r] += ck * k[r][c];
-      M[(size_t)(2 * a + c) * ndof + 2 * a + r] += cm * m[r][c];
+      const int i = map[2 * a + r], j = map[2 * a + c];
+      if (i < 0 || j < 0 || i > j) continue; /* held, or the lower triangle */
+      TTB_BAND_AT(K, BAND, i, j) += ck * k[r][c];
+      TTB_BAND_AT(M, BAND, i, j) += cm * m[r][c];
     }
 }
 
@@ -139,33 +140,46 @@ void ttb_fe_modes_free(ttb_fe_modes *md) {
   memset(md, 0, sizeof *md);
 }
 
-int ttb_fe_beam_modes(const ttb_fe_beam *b, int n, ttb_fe_modes *out, ttb_error *err) {
-  const int e = b->elements;
-  int nodes, ndof, nr = 0, s, i, j, rc;
-  int *map = NULL;
-  double *K = NULL, *M = NULL, *Kr = NULL, *Mr = NULL, *lambda = NULL;
-  memset(out, 0, sizeof *out);
-  if ((rc = check(b, err))) return rc;
-  nodes = b->nspan * e + 1, ndof = 2 * nodes;
-  map = malloc(sizeof *map * (size_t)ndof);
-  K = calloc((size_t)ndof * ndof, sizeof *K);
-  M = calloc((size_t)ndof * ndof, sizeof *M);
-  if (!map || !K || !M) goto nomem;
-  for (s = 0; s < b->nspan; s++)
-    for (i = 0; i < e; i++) add_element(K, M, ndof, s * e + i, b->span[s] / e, b->EI, b->mu);
+/* map[0..ndof): each degree of freedom's unknown in order, -1 where a
+   support holds it; the number of unknowns. */
+static int unknowns(const ttb_fe_beam *b, int *map, int ndof) {
+  int s, i, nr = 0;
   for (i = 0; i < ndof; i++) map[i] = 0;
   for (s = 0; s <= b->nspan; s++) {
-    const ttb_support *u = &b->support[s];
-    const int w = 2 * s * e, th = w + 1;
-    if (u->kind == TTB_PINNED || u->kind == TTB_FIXED) map[w] = -1;
-    if (u->kind == TTB_FIXED) map[th] = -1;
-    if (u->kind == TTB_ELASTIC) {
-      K[(size_t)w * ndof + w] += u->k_v;
-      K[(size_t)th * ndof + th] += u->k_r;
-    }
+    const ttb_support_kind kind = b->support[s].kind;
+    const int w = 2 * s * b->elements;
+    if (kind == TTB_PINNED || kind == TTB_FIXED) map[w] = -1;
+    if (kind == TTB_FIXED) map[w + 1] = -1;
   }
   for (i = 0; i < ndof; i++)
     if (map[i] == 0) map[i] = nr++;
+  return nr;
+}
+
+/* The banded K and M of the unknowns: the elements and the elastic supports. */
+static void assemble(const ttb_fe_beam *b, const int *map, double *K, double *M) {
+  const int e = b->elements;
+  int s, i;
+  for (s = 0; s < b->nspan; s++)
+    for (i = 0; i < e; i++) add_element(K, M, map, s * e + i, b->span[s] / e, b->EI, b->mu);
+  for (s = 0; s <= b->nspan; s++) {
+    const ttb_support *u = &b->support[s];
+    const int w = map[2 * s * e], th = map[2 * s * e + 1];
+    if (u->kind != TTB_ELASTIC) continue;
+    TTB_BAND_AT(K, BAND, w, w) += u->k_v;
+    TTB_BAND_AT(K, BAND, th, th) += u->k_r;
+  }
+}
+
+int ttb_fe_beam_modes(const ttb_fe_beam *b, int n, ttb_fe_modes *out, ttb_error *err) {
+  int nodes, ndof, nr, i, j, rc;
+  int *map = NULL;
+  double *K = NULL, *M = NULL, *lambda = NULL, *vec = NULL;
+  memset(out, 0, sizeof *out);
+  if ((rc = check(b, err))) return rc;
+  nodes = b->nspan * b->elements + 1, ndof = 2 * nodes;
+  if (!(map = malloc(sizeof *map * (size_t)ndof))) goto nomem;
+  nr = unknowns(b, map, ndof);
   if (rigid(b)) {
     rc = ttb_fail(err, TTB_EINVAL, "the supports leave the beam free to move as a rigid body: "
                   "hold it vertically at two supports, or vertically and in rotation at one");
@@ -176,27 +190,31 @@ int ttb_fe_beam_modes(const ttb_fe_beam *b, int n, ttb_fe_modes *out, ttb_error 
                   "elements)", n, nr, nr);
     goto done;
   }
-  Kr = malloc(sizeof *Kr * (size_t)nr * nr);
-  Mr = malloc(sizeof *Mr * (size_t)nr * nr);
-  lambda = malloc(sizeof *lambda * (size_t)nr);
+  if ((double)n * ndof > SHAPES_MAX) {
+    rc = ttb_fail(err, TTB_EINVAL, "%d modes of %d unknowns are %.3g GB of shapes, more than "
+                  "%.3g GB: fewer modes or --elements", n, ndof, 8.0 * n * ndof / 1e9,
+                  8.0 * SHAPES_MAX / 1e9);
+    goto done;
+  }
+  K = calloc((size_t)(BAND + 1) * (size_t)nr, sizeof *K);
+  M = calloc((size_t)(BAND + 1) * (size_t)nr, sizeof *M);
+  lambda = malloc(sizeof *lambda * (size_t)n);
+  vec = malloc(sizeof *vec * (size_t)n * (size_t)nr);
   out->f = malloc(sizeof *out->f * (size_t)n);
   out->m = malloc(sizeof *out->m * (size_t)n);
   out->phi = calloc((size_t)n * ndof, sizeof *out->phi);
-  if (!Kr || !Mr || !lambda || !out->f || !out->m || !out->phi) goto nomem;
-  for (j = 0; j < ndof; j++)
-    for (i = 0; i < ndof; i++)
-      if (map[i] >= 0 && map[j] >= 0) {
-        Kr[(size_t)map[j] * nr + map[i]] = K[(size_t)j * ndof + i];
-        Mr[(size_t)map[j] * nr + map[i]] = M[(size_t)j * ndof + i];
-      }
-  if (ttb_sym_eigen(nr, Kr, Mr, lambda) != -1) {
-    rc = ttb_fail(err, TTB_EINVAL, "the eigenproblem of the beam failed (LAPACK dsygvd)");
+  if (!K || !M || !lambda || !vec || !out->f || !out->m || !out->phi) goto nomem;
+  assemble(b, map, K, M);
+  if ((rc = ttb_band_eigen(nr, BAND, K, M, n, lambda, vec)) != 0) {
+    if (rc == -3) goto nomem;
+    rc = ttb_fail(err, TTB_EINVAL, "the eigenproblem of the beam failed (LAPACK dsbgvx and "
+                  "inverse iteration)");
     goto done;
   }
   out->n = n, out->ndof = ndof, out->beam = b;
   for (j = 0; j < n; j++) {
     double *phi = out->phi + (size_t)j * ndof, big = 0;
-    for (i = 0; i < ndof; i++) phi[i] = map[i] >= 0 ? Kr[(size_t)j * nr + map[i]] : 0.0;
+    for (i = 0; i < ndof; i++) phi[i] = map[i] >= 0 ? vec[(size_t)j * nr + map[i]] : 0.0;
     big = largest(out, j);
     for (i = 0; i < ndof; i++) phi[i] /= big;
     out->f[j] = sqrt(lambda[j]) / TWO_PI;
@@ -210,9 +228,8 @@ done:
   free(map);
   free(K);
   free(M);
-  free(Kr);
-  free(Mr);
   free(lambda);
+  free(vec);
   return rc;
 }
 

@@ -47,6 +47,11 @@ set_target_properties(test_fe_beam PROPERTIES C_EXTENSIONS OFF)
 target_link_libraries(test_fe_beam PRIVATE libttb)
 target_include_directories(test_fe_beam PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_test(NAME bridges_fe_beam COMMAND test_fe_beam)
+add_executable(test_band test_band.c)
+set_target_properties(test_band PROPERTIES C_EXTENSIONS OFF)
+target_link_libraries(test_band PRIVATE libttb)
+target_include_directories(test_band PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_test(NAME bridges_band COMMAND test_band)
 
 # ttb bridge-modes writes what ttb run --modes reads: the beam's FE modes
 # against its sine modes.
