@@ -45,8 +45,8 @@ static int eval_run(const ttb_fit_problem *pb, int r, const double *theta, run_o
                     ttb_error *err) {
   const ttb_model *m = pb->m;
   const ttb_fit_run *run = &pb->runs[r];
-  int *cols = malloc(sizeof(int) * (size_t)(pb->nf + 1)), k, j, rc;
-  double *p = malloc(sizeof(double) * (size_t)(m->np + 1)), *X0 = NULL;
+  int *cols = malloc(sizeof(int) * (size_t)(pb->nf + 1)), k, j, rc, unstable;
+  double *p = malloc(sizeof(double) * (size_t)(m->np + 1)), *X0 = NULL, omega2_min;
   ttb_sens *s = NULL;
   ttb_integrate_opts io = pb->integ;
   recorder c;
@@ -70,7 +70,10 @@ static int eval_run(const ttb_fit_problem *pb, int r, const double *theta, run_o
     rc = ttb_fail(err, TTB_ENOMEM, "out of memory");
     goto done;
   }
-  if ((rc = ttb_sens_initial_state(s, 0.0, pb->from_rest, X0, err))) goto done;
+  if ((rc = ttb_sens_initial_state(s, 0.0, pb->from_rest, X0, err)) ||
+      (rc = ttb_instance_check_modes(ttb_sens_instance(s), 0.0, &io, &unstable, &omega2_min,
+                                     err)))
+    goto done; /* the sensitivities' system has the model's modes: rk4's limit holds */
   c.run = run, c.s = s, c.o = o, c.ny = m->ny, c.nf = pb->nf, c.X = X0 + c.nx;
   c.tol = 1e-9 * run->t_end;
   if (run->out_dt > 0.0 || run->nt == 1) {
