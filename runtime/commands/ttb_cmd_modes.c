@@ -18,7 +18,9 @@
 static const char usage[] =
     "usage: ttb modes MODEL [options]\n"
     "  the lowest natural frequencies about the static equilibrium, with the coordinate\n"
-    "  that carries most of each mode's kinetic energy\n"
+    "  that carries most of each mode's kinetic energy; a mode with omega^2 < 0 (an\n"
+    "  indefinite stiffness, e.g. a negative spring: the state is unstable) prints as\n"
+    "  'unstable' with its growth rate sqrt(-omega^2), and a warning follows the table\n"
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
     "  --keep P,Q,...     only the coordinates matching these shell patterns (others held)\n"
     "  --count N          how many of the lowest modes to print (default 12)\n"

@@ -1,7 +1,28 @@
-/* test_params.c: parameter defaults, overrides and their errors. */
+/* test_params.c: parameter defaults, overrides and their errors; numbers from text. */
+#include <float.h>
+
 #include "test_models.h"
 #include "test_util.h"
 #include "ttb_params.h"
+
+/* ttb_parse_number: subnormals are numbers, underflow to 0 and overflow not. */
+static void parse_numbers(void) {
+  double v = -1;
+  CHECK_INT(ttb_parse_number("1e-308", &v), 0);
+  CHECK(v == 1e-308 && v > 0.0 && v < DBL_MIN); /* a subnormal, exactly the literal */
+  CHECK_INT(ttb_parse_number("4.9406564584124654e-324", &v), 0);
+  CHECK(v > 0.0 && v / 2 == 0.0); /* the smallest subnormal */
+  CHECK_INT(ttb_parse_number("0e-999", &v), 0);
+  CHECK(v == 0.0);
+  CHECK_INT(ttb_parse_number("-2.5", &v), 0);
+  CHECK(v == -2.5);
+  CHECK_INT(ttb_parse_number("1e-400", &v), -1); /* underflows to zero */
+  CHECK_INT(ttb_parse_number("1e400", &v), -1);
+  CHECK_INT(ttb_parse_number("inf", &v), -1);
+  CHECK_INT(ttb_parse_number("nan", &v), -1);
+  CHECK_INT(ttb_parse_number("1x", &v), -1);
+  CHECK_INT(ttb_parse_number("", &v), -1);
+}
 
 int main(void) {
   const ttb_model *m = &test_chain_model;
@@ -36,5 +57,6 @@ int main(void) {
   CHECK(p[CHAIN_K3] == m->param_defaults[CHAIN_K3]); /* failures leave p alone */
   CHECK_INT(ttb_params_set(&test_tan_model, p, "a=1", &err), TTB_EPARAM);
   CHECK_CONTAINS(err.msg, "no parameters");
+  parse_numbers();
   return test_report("test_params");
 }
