@@ -61,7 +61,9 @@ typedef struct ttb_bridge_modal_data {
 
 /* Writes the two files ttb_instance_attach_modes reads, each atomically
    (ttb_fs.h): modes_path with the comment line `comment` (NULL: none) and
-   shapes_path sampled at x[0..nx) (increasing); 17 significant digits. */
+   shapes_path sampled at x[0..nx) (increasing); 17 significant digits.
+   TTB_EINVAL, nothing written, for a mode the reader would refuse (a
+   frequency outside 1e-3 to 1e5 Hz, a modal mass outside 1e-3 to 1e12 kg). */
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err);

@@ -230,13 +230,27 @@ int ttb_instance_modes_assign(ttb_instance *in, const char *assignment, ttb_erro
   return ttb_instance_attach_modes(in, name, modes, comma + 1, err);
 }
 
+/* The modes file's reader takes every mode of d (col_lo, col_hi): else
+   TTB_EINVAL naming the first that it would refuse. */
+static int check_writable(const ttb_bridge_modal_data *d, ttb_error *err) {
+  int j;
+  for (j = 0; j < d->n; j++)
+    if (!(d->f[j] >= col_lo[1] && d->f[j] <= col_hi[1] && d->m[j] >= col_lo[2] &&
+          d->m[j] <= col_hi[2]))
+      return ttb_fail(err, TTB_EINVAL, "mode %d: f = %g Hz, m = %g kg is beyond what a modes "
+                      "file holds (f %g to %g Hz, m %g to %g kg): fewer modes, or a stiffer or "
+                      "lighter bridge", j + 1, d->f[j], d->m[j], col_lo[1], col_hi[1],
+                      col_lo[2], col_hi[2]);
+  return 0;
+}
+
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err) {
   ttb_atomic a;
   long i;
   int j, l, rc;
-  if ((rc = ttb_atomic_open(&a, modes_path, err))) return rc;
+  if ((rc = check_writable(d, err)) || (rc = ttb_atomic_open(&a, modes_path, err))) return rc;
   if (comment) fprintf(a.fp, "# %s\n", comment);
   fputs("mode, f [Hz], m [kg], zeta [1]\n", a.fp);
   for (j = 0; j < d->n; j++)
