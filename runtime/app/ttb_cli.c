@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ttb_fs.h"
+#include "ttb_params.h"
 #include "ttb_shipped.h"
 
 int ttb_cli_usage(const char *fmt, const char *arg) {
@@ -28,10 +29,7 @@ int ttb_cli_help(int argc, char **argv, const char *usage) {
 }
 
 int ttb_cli_number(const char *opt, const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v)) {
+  if (ttb_parse_number(s, v)) {
     fprintf(stderr, "ttb: %s expects a number, got '%s'\n", opt, s);
     return -1;
   }
@@ -62,12 +60,27 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     o->max_order = (int)q;
     return 1;
   }
+  if (strcmp(opt, "--max-steps") == 0) {
+    double n;
+    if (ttb_cli_number(opt, value, &n)) return TTB_EXIT_USAGE;
+    if (n != floor(n) || n < 1 || n > 1e15)
+      return ttb_cli_usage("--max-steps takes a whole number of steps 1 to 1e15, got '%s'", value);
+    o->max_steps = (long)n;
+    return 1;
+  }
   if (strcmp(opt, "--dt") == 0) num = &o->dt;
   else if (strcmp(opt, "--rtol") == 0) num = &o->rtol;
   else if (strcmp(opt, "--atol") == 0) num = &o->atol;
   else if (strcmp(opt, "--out-dt") == 0) num = &o->out_dt;
   else return 0;
   return ttb_cli_number(opt, value, num) ? TTB_EXIT_USAGE : 1;
+}
+
+const char *ttb_cli_folder(const char *opt, const char *value) {
+  if (*value) return value;
+  fprintf(stderr, "ttb: %s takes a folder, got an empty name ('')\n(ttb --help for usage)\n",
+          opt);
+  return NULL;
 }
 
 int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs,
