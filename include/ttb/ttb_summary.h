@@ -18,7 +18,11 @@ extern "C" {
 /* The extremes are those of the samples, and at a sample that is a local
    extreme, of the parabola through it and its two neighbours (the vertex lies
    between them): a peak that falls between samples is then found to O(h^3)
-   instead of O(h^2) in the spacing h, and its time with it. */
+   instead of O(h^2) in the spacing h, and its time with it. The vertex is
+   not taken where it rises above what the samples support (a kink: a wheel
+   lifting off, unevenly spaced steps): above the apex of the tent that rises
+   from the gentler neighbour at the steeper secant's slope, the apex is taken
+   instead, which is the kink itself when the secants lie on its sides. */
 typedef struct ttb_summary_stat {
   double max, t_max;         /* largest value and the (first) time it occurs */
   double min, t_min;         /* smallest value */

@@ -20,24 +20,55 @@ static int vertex(double t0, double y0, double t1, double y1, double t2, double 
   return 1;
 }
 
+/* The highest a signal through the strict local maximum (t1, y1) can reach
+   between its neighbours without being steeper than the steeper of the two
+   secants: the apex (*ta, *ya) of the tent that rises from the gentler side
+   at that slope L and falls along it to t1. A smooth peak's parabola stays
+   below it (for even spacing always); a kink's (a wheel that lifts off, a
+   force that is cut at zero) overshoots it, and the tent is then the better
+   answer: it is the kink itself when both secants but one lie on its two
+   straight sides. */
+static void tent(double t0, double y0, double t1, double y1, double t2, double y2, double *ta,
+                 double *ya) {
+  double d1 = (y1 - y0) / (t1 - t0), d2 = (y1 - y2) / (t2 - t1), L = fmax(d1, d2);
+  if (d1 < L) { /* the left is gentler: the tent's left side starts at (t0, y0) */
+    *ta = 0.5 * (t0 + t1) + 0.5 * (y1 - y0) / L;
+    *ya = 0.5 * (y0 + y1 + L * (t1 - t0));
+  } else {
+    *ta = 0.5 * (t1 + t2) - 0.5 * (y1 - y2) / L;
+    *ya = 0.5 * (y1 + y2 + L * (t2 - t1));
+  }
+}
+
+/* The refined maximum (*tv, *yv) at the strict local maximum (t1, y1): the
+   parabola's vertex, or the tent's apex where the vertex lies above it. */
+static int refined_max(double t0, double y0, double t1, double y1, double t2, double y2,
+                       double *tv, double *yv) {
+  double ta, ya;
+  if (!(y1 > y0 && y1 > y2) || !vertex(t0, y0, t1, y1, t2, y2, tv, yv)) return 0;
+  tent(t0, y0, t1, y1, t2, y2, &ta, &ya);
+  if (*yv > ya) *tv = ta, *yv = ya;
+  return 1;
+}
+
 /* The extremes at the previous sample (t1, y1), a strict local one, refined
-   with its neighbours (t0, y0) and (t2, y2). A tie with a neighbour is a
-   flat stretch or a kink (a contact force that is zero while the wheel is in
-   the air), where a parabola would overshoot: not refined. A refined extreme
-   keeps the sign of its sample, so that a force that vanishes over a loss of
-   contact shorter than the sampling is not reported as a tension (the
-   parabola through 5, 0, 1 dips to -1/3). */
+   with its neighbours (t0, y0) and (t2, y2) (refined_max; a minimum is the
+   maximum of -y). A tie with a neighbour is a flat stretch or a kink (a
+   contact force that is zero while the wheel is in the air), where a
+   parabola would overshoot: not refined. A refined extreme keeps the sign of
+   its sample, so that a force that vanishes over a loss of contact shorter
+   than the sampling is not reported as a tension (the parabola through 5, 0,
+   1 dips to -1/3). */
 static void refine(ttb_summary_stat *s, double t0, double y0, double t1, double y1, double t2,
                    double y2) {
   double tv, yv;
-  if (y1 > y0 && y1 > y2 && vertex(t0, y0, t1, y1, t2, y2, &tv, &yv) &&
+  if (refined_max(t0, y0, t1, y1, t2, y2, &tv, &yv) &&
       (yv = y1 <= 0.0 ? fmin(yv, 0.0) : yv) > s->max)
     s->max = yv, s->t_max = tv;
-  if (y1 < y0 && y1 < y2 && vertex(t0, y0, t1, y1, t2, y2, &tv, &yv) &&
-      (yv = y1 >= 0.0 ? fmax(yv, 0.0) : yv) < s->min)
+  if (refined_max(t0, -y0, t1, -y1, t2, -y2, &tv, &yv) &&
+      (yv = y1 >= 0.0 ? fmax(-yv, 0.0) : -yv) < s->min)
     s->min = yv, s->t_min = tv;
-  y0 = fabs(y0), y1 = fabs(y1), y2 = fabs(y2);
-  if (y1 > y0 && y1 > y2 && vertex(t0, y0, t1, y1, t2, y2, &tv, &yv) && yv > s->max_abs)
+  if (refined_max(t0, fabs(y0), t1, fabs(y1), t2, fabs(y2), &tv, &yv) && yv > s->max_abs)
     s->max_abs = yv, s->t_max_abs = tv;
 }
 

@@ -3,7 +3,10 @@
  * period (max 1 at 1/4, min -1 at 3/4, RMS 1/sqrt 2) and the ramp y = t (RMS
  * 1/sqrt 3 up to the trapezoidal error h^2/6 ~ 2e-7), the summary CSV, and
  * peaks between samples: cos(2 pi f t) with its peaks off the sampling grid
- * found to O(h^3), far better than the nearest sample's (2 pi f h)^2 / 8.
+ * found to O(h^3), far better than the nearest sample's (2 pi f h)^2 / 8;
+ * and a kink, y = 1 - 3 |t - 1/2| sampled unevenly (a step controller's
+ * times), whose refined peak is neither above 1, the kink, nor below the
+ * largest sample, while the parabola through three samples there rises above 1.
  */
 #include <stdlib.h>
 
@@ -79,6 +82,42 @@ int main(void) {
     CHECK_NEAR(u.min, -1.0, 1e-9);
     CHECK_NEAR(u.t_min, 0.7503, 1e-7);
     CHECK_NEAR(u.max_abs, 1.0, 1e-9);
+  }
+
+  /* a kink sampled unevenly: spacings from an LCG in [1e-4, 1e-2] */
+  {
+    unsigned long seed = 12345;
+    int trial, over = 0;
+    for (trial = 0; trial < 200; trial++) {
+      ttb_summary_stat u;
+      double t = 0.0, y, largest = -1.0, smallest = 1.0;
+      ttb_summary_start(&u);
+      while (t <= 1.0) {
+        y = 1.0 - 3.0 * fabs(t - 0.5);
+        ttb_summary_add(&u, t, y);
+        largest = fmax(largest, y), smallest = fmin(smallest, y);
+        seed = (seed * 1103515245UL + 12345UL) % 2147483648UL;
+        t += 1e-4 + 0.99e-2 * (double)seed / 2147483648.0;
+      }
+      ttb_summary_finish(&u);
+      CHECK(u.max <= 1.0 + 1e-12 && u.max >= largest);
+      CHECK(u.max_abs <= 1.0 + 1e-12 && u.max_abs >= fabs(smallest));
+      over += largest < 1.0 - 1e-6 && u.max > largest; /* refined towards the kink */
+      CHECK(fabs(u.max - 1.0) <= 1.0 - largest + 1e-12);
+    }
+    CHECK(over > 0);
+  }
+  /* the parabola through three samples around the kink rises above it */
+  {
+    ttb_summary_stat u;
+    ttb_summary_start(&u);
+    ttb_summary_add(&u, 0.49, 1.0 - 3.0 * 0.01);
+    ttb_summary_add(&u, 0.4999, 1.0 - 3.0 * 0.0001);
+    ttb_summary_add(&u, 0.5002, 1.0 - 3.0 * 0.0002);
+    ttb_summary_finish(&u);
+    CHECK(u.max <= 1.0 + 1e-12);
+    CHECK_NEAR(u.max, 1.0, 1e-12); /* the secants lie on the kink's sides: the tent is it */
+    CHECK_NEAR(u.t_max, 0.5, 1e-12);
   }
 
   /* a single row */
