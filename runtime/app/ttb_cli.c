@@ -1,13 +1,13 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ttb_cli.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ttb_fs.h"
+#include "ttb_number.h"
 #include "ttb_shipped.h"
 
 int ttb_cli_usage(const char *fmt, const char *arg) {
@@ -28,10 +28,7 @@ int ttb_cli_help(int argc, char **argv, const char *usage) {
 }
 
 int ttb_cli_number(const char *opt, const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v)) {
+  if (ttb_number(s, v)) {
     fprintf(stderr, "ttb: %s expects a number, got '%s'\n", opt, s);
     return -1;
   }

@@ -3,7 +3,6 @@
 #include "ttb_sweep.h"
 
 #include <ctype.h>
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,6 +10,7 @@
 
 #include "ttb_names.h"
 #include "ttb_params.h"
+#include "ttb_number.h"
 #include "ttb_recorder.h"
 #include "ttb_sperling.h"
 
@@ -18,16 +18,6 @@
 
 static const char *const kind_names[TTB_SWEEP_NKINDS] = {
     "max_abs", "max", "min", "rms", "t_max_abs", "t_max", "t_min", "sperling"};
-
-const char *ttb_sweep_number(double x, char *buf, size_t size) {
-  int digits;
-  for (digits = 15; digits < 17; digits++) {
-    snprintf(buf, size, "%.*g", digits, x);
-    if (strtod(buf, NULL) == x) return buf;
-  }
-  snprintf(buf, size, "%.17g", x);
-  return buf;
-}
 
 int ttb_sweep_init(ttb_sweep *s, const ttb_model *m, const char *const *sets, int nsets,
                    ttb_error *err) {
@@ -63,7 +53,7 @@ int ttb_sweep_init(ttb_sweep *s, const ttb_model *m, const char *const *sets, in
     if (s->set[i]) {
       char num[32];
       len += (size_t)sprintf(s->overrides + len, "%s%s=%s", len ? ", " : "", m->param_names[i],
-                             ttb_sweep_number(s->base[i], num, sizeof num));
+                             ttb_number_text(s->base[i], num, sizeof num));
     }
   return 0;
 }
@@ -101,14 +91,12 @@ static int decimals(const char *t) {
 
 /* A finite number filling text[0..len), for the spec's message. */
 static int number(const char *spec, const char *text, size_t len, double *v, ttb_error *err) {
-  char buf[128], *end;
+  char buf[128];
   if (len == 0) return ttb_fail(err, TTB_EINVAL, "--vary %s: an empty value", spec);
   if (len >= sizeof buf) len = sizeof buf - 1;
   memcpy(buf, text, len);
   buf[len] = '\0';
-  errno = 0;
-  *v = strtod(buf, &end);
-  if (end == buf || *end != '\0' || errno == ERANGE || !isfinite(*v))
+  if (ttb_number(buf, v))
     return ttb_fail(err, TTB_EINVAL, "--vary %s: '%s' is not a finite number", spec, buf);
   return 0;
 }
@@ -198,14 +186,14 @@ static char *axis_text(const ttb_sweep *s, const ttb_sweep_axis *ax, double step
   n = (size_t)snprintf(text, size, "%s=", ax->name);
   if (step > 0.0) {
     n += (size_t)snprintf(text + n, size - n, "%s:",
-                          ttb_sweep_number(ax->factors[0], num, sizeof num));
+                          ttb_number_text(ax->factors[0], num, sizeof num));
     n += (size_t)snprintf(text + n, size - n, "%s:",
-                          ttb_sweep_number(ax->factors[ax->n - 1], num, sizeof num));
-    n += (size_t)snprintf(text + n, size - n, "%s", ttb_sweep_number(step, num, sizeof num));
+                          ttb_number_text(ax->factors[ax->n - 1], num, sizeof num));
+    n += (size_t)snprintf(text + n, size - n, "%s", ttb_number_text(step, num, sizeof num));
   } else {
     for (k = 0; k < ax->n; k++)
       n += (size_t)snprintf(text + n, size - n, "%s%s", k ? "," : "",
-                            ttb_sweep_number(ax->factors[k], num, sizeof num));
+                            ttb_number_text(ax->factors[k], num, sizeof num));
   }
   snprintf(text + n, size - n, "%s%s", *report ? "*" : "", report);
   return text;
@@ -369,7 +357,7 @@ const char *ttb_sweep_label_except(const ttb_sweep *s, long i, int from, int exc
                             ttb_sweep_value(s, a, j), unit);
     else
       n += (size_t)snprintf(buf + n, size - n, "%s%s = %s%s", n ? ", " : "", ax->name,
-                            ttb_sweep_number(ax->factors[j], num, sizeof num), unit);
+                            ttb_number_text(ax->factors[j], num, sizeof num), unit);
   }
   return buf;
 }

@@ -48,6 +48,7 @@
 #include "ttb_instance.h"
 #include "ttb_integrate.h"
 #include "ttb_model.h"
+#include "ttb_number.h"
 #include "ttb_profile.h"
 #include "ttb_rails.h"
 #include "ttb_status.h"
@@ -166,8 +167,6 @@ int ttb_sweep_collect(ttb_sweep *s, const char *spec, ttb_error *err);
 /* max_abs and rms of every output. */
 int ttb_sweep_collect_all(ttb_sweep *s, ttb_error *err);
 
-/* x in the fewest significant digits (up to 17) that read back as x. */
-const char *ttb_sweep_number(double x, char *buf, size_t size);
 
 /* Index j of point i on axis a; the parameter value there. */
 long ttb_sweep_index(const ttb_sweep *s, long i, int a);

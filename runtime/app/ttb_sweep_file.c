@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "ttb_fs.h"
+#include "ttb_number.h"
 
 #define FIELD 40 /* room for one number of a row */
 
@@ -61,15 +62,15 @@ static void integrator_line(const ttb_sweep *s, text *t) {
   char a[32], b[32];
   add(t, "# integrate %s", ttb_stepper_name(o->method));
   if (ttb_stepper_adaptive(o->method))
-    add(t, " rtol=%s atol=%s", ttb_sweep_number(o->rtol, a, sizeof a),
-        ttb_sweep_number(o->atol, b, sizeof b));
-  if (o->dt > 0.0) add(t, " dt=%s", ttb_sweep_number(o->dt, a, sizeof a));
-  if (o->h_min > 0.0) add(t, " h_min=%s", ttb_sweep_number(o->h_min, a, sizeof a));
-  if (o->h_max > 0.0) add(t, " h_max=%s", ttb_sweep_number(o->h_max, a, sizeof a));
+    add(t, " rtol=%s atol=%s", ttb_number_text(o->rtol, a, sizeof a),
+        ttb_number_text(o->atol, b, sizeof b));
+  if (o->dt > 0.0) add(t, " dt=%s", ttb_number_text(o->dt, a, sizeof a));
+  if (o->h_min > 0.0) add(t, " h_min=%s", ttb_number_text(o->h_min, a, sizeof a));
+  if (o->h_max > 0.0) add(t, " h_max=%s", ttb_number_text(o->h_max, a, sizeof a));
   if (ttb_stepper_adaptive(o->method) && !o->pi_control) add(t, " standard-control");
-  if (o->out_dt > 0.0) add(t, " out-dt=%s", ttb_sweep_number(o->out_dt, a, sizeof a));
+  if (o->out_dt > 0.0) add(t, " out-dt=%s", ttb_number_text(o->out_dt, a, sizeof a));
   if (o->out_every > 1) add(t, " out-every=%ld", o->out_every);
-  if (s->t_end > 0.0) add(t, " t-end=%s", ttb_sweep_number(s->t_end, a, sizeof a));
+  if (s->t_end > 0.0) add(t, " t-end=%s", ttb_number_text(s->t_end, a, sizeof a));
   if (s->samples > 0) add(t, " samples=%ld", s->samples);
   add(t, "\n");
 }
@@ -81,8 +82,8 @@ static void inputs_lines(const ttb_sweep *s, text *t) {
   for (k = 0; k < s->ninputs; k++) {
     const ttb_samples *d = &s->inputs[k].d.s;
     add(t, "# input %s from %s (%ld samples, x = %s to %s m; hash %s)\n", s->inputs[k].name,
-        d->file, d->n, ttb_sweep_number(d->x[0], a, sizeof a),
-        ttb_sweep_number(d->x[d->n - 1], b, sizeof b), s->inputs[k].hash);
+        d->file, d->n, ttb_number_text(d->x[0], a, sizeof a),
+        ttb_number_text(d->x[d->n - 1], b, sizeof b), s->inputs[k].hash);
   }
   if (s->rails)
     add(t, "# irregularity %s; x = %.10g to %.10g m; seed %s\n",
@@ -103,7 +104,7 @@ char *ttb_sweep_file_header(const ttb_sweep *s) {
     add(&t, "# vary %s (%ld values", ax->text, ax->n);
     if (ax->report >= 0)
       add(&t, "; %s = %s %s at the base parameters", m->report_names[ax->report],
-          ttb_sweep_number(ax->scale, num, sizeof num), m->report_units[ax->report]);
+          ttb_number_text(ax->scale, num, sizeof num), m->report_units[ax->report]);
     add(&t, ")\n");
   }
   add(&t, "# set %s\n", s->overrides[0] ? s->overrides : "(the defaults)");
@@ -128,8 +129,8 @@ char *ttb_sweep_file_row(const ttb_sweep *s, long i, const double *stats) {
   for (a = 0; a < s->naxes; a++) {
     const ttb_sweep_axis *ax = &s->axes[a];
     long j = ttb_sweep_index(s, i, a);
-    if (ax->report >= 0) add(&t, "%s,", ttb_sweep_number(ax->factors[j], num, sizeof num));
-    add(&t, "%s%s", ttb_sweep_number(ttb_sweep_value(s, a, j), num, sizeof num),
+    if (ax->report >= 0) add(&t, "%s,", ttb_number_text(ax->factors[j], num, sizeof num));
+    add(&t, "%s%s", ttb_number_text(ttb_sweep_value(s, a, j), num, sizeof num),
         a + 1 < s->naxes || s->nstats ? "," : "");
   }
   for (k = 0; k < s->nstats; k++) add(&t, "%.10g%s", stats[k], k + 1 < s->nstats ? "," : "");
@@ -155,7 +156,7 @@ static long row_point(const ttb_sweep *s, const char *path, long lineno, char *l
   char *field = line, *end;
   for (a = 0; a < s->naxes; a++) {
     const ttb_sweep_axis *ax = &s->axes[a];
-    double x = strtod(field, &end);
+    double x = ttb_strtod(field, &end);
     long j;
     if (end == field || (*end != ',' && *end != '\0')) break;
     for (j = 0; j < ax->n && ax->factors[j] != x; j++) {}
@@ -168,13 +169,13 @@ static long row_point(const ttb_sweep *s, const char *path, long lineno, char *l
     stride *= ax->n;
     field = *end ? end + 1 : end;
     if (ax->report >= 0) { /* the value column after the factor */
-      strtod(field, &end);
+      ttb_strtod(field, &end);
       if (end == field || *end != ',') break;
       field = end + 1;
     }
   }
   for (k = 0; a == s->naxes && k < s->nstats; k++) {
-    values[k] = strtod(field, &end);
+    values[k] = ttb_strtod(field, &end);
     if (end == field || !isfinite(values[k]) || (*end != ',' && *end != '\0')) break;
     field = *end ? end + 1 : end;
   }

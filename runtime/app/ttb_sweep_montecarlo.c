@@ -114,8 +114,8 @@ int ttb_montecarlo_write(const ttb_sweep *s, const ttb_montecarlo *mc, const cha
       const ttb_sweep_axis *x = &s->axes[ax];
       const long j = ttb_sweep_index(s, i, ax);
       if (ax == s->seed_axis) continue;
-      if (x->report >= 0) fprintf(a.fp, "%s,", ttb_sweep_number(x->factors[j], num, sizeof num));
-      fprintf(a.fp, "%s,", ttb_sweep_number(ttb_sweep_value(s, ax, j), num, sizeof num));
+      if (x->report >= 0) fprintf(a.fp, "%s,", ttb_number_text(x->factors[j], num, sizeof num));
+      fprintf(a.fp, "%s,", ttb_number_text(ttb_sweep_value(s, ax, j), num, sizeof num));
     }
     fprintf(a.fp, "%ld", mc->nseeds);
     for (k = 0; k < s->nstats; k++) {

@@ -12,6 +12,7 @@
 #include "ttb_commands.h"
 #include "ttb_fe_beam.h"
 #include "ttb_fs.h"
+#include "ttb_number.h"
 
 #define MAX_SPANS 100
 #define MAX_LINES 16
@@ -57,7 +58,7 @@ static int numbers(const char *s, double *v, int max) {
   int n = 0;
   while (n < max) {
     char *end;
-    v[n] = strtod(s, &end);
+    v[n] = ttb_strtod(s, &end);
     if (end == s || !isfinite(v[n])) return -1;
     n++;
     if (*end == '\0') return n;
@@ -78,11 +79,11 @@ static int support(const char *s, size_t len, ttb_support *u) {
   else if (strcmp(text, "free") == 0) u->kind = TTB_FREE;
   else if (strncmp(text, "elastic:", 8) == 0) {
     u->kind = TTB_ELASTIC;
-    u->k_v = strtod(text + 8, &end);
+    u->k_v = ttb_strtod(text + 8, &end);
     if (end == text + 8) return -1;
     if (*end == ':') {
       const char *r = end + 1;
-      u->k_r = strtod(r, &end);
+      u->k_r = ttb_strtod(r, &end);
       if (end == r) return -1;
     }
     if (*end != '\0') return -1;

@@ -1,12 +1,11 @@
 /* ttb_params.c: parameter defaults and overrides. */
 #include "ttb_params.h"
 
-#include <errno.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ttb_names.h"
+#include "ttb_number.h"
 
 void ttb_params_defaults(const ttb_model *m, double *p) {
   if (m->np > 0) memcpy(p, m->param_defaults, sizeof(double) * (size_t)m->np);
@@ -29,7 +28,7 @@ int ttb_unknown_param(ttb_error *err, const ttb_model *m, const char *name) {
 
 int ttb_params_set(const ttb_model *m, double *p, const char *assignment, ttb_error *err) {
   enum { NAME_MAX_LEN = 256 };
-  char name[NAME_MAX_LEN], *end;
+  char name[NAME_MAX_LEN];
   const char *eq = strchr(assignment, '=');
   const char *value;
   size_t len;
@@ -47,9 +46,7 @@ int ttb_params_set(const ttb_model *m, double *p, const char *assignment, ttb_er
   i = ttb_param_index(m, name);
   if (i < 0) return ttb_unknown_param(err, m, name);
   value = eq + 1;
-  errno = 0;
-  v = strtod(value, &end);
-  if (end == value || *end != '\0' || errno == ERANGE || !isfinite(v))
+  if (ttb_number(value, &v))
     return ttb_fail(err, TTB_EPARAM, "parameter %s: value '%.60s' is not a finite number", name,
                     value);
   p[i] = v;

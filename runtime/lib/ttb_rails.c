@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "ttb_names.h"
+#include "ttb_number.h"
 
 #define SPEC_MAX 4096   /* longest SPEC */
 #define GRID_SLACK 1e-6 /* of a step: a reach found to 1e-9 m on a grid point is on it */
@@ -49,10 +50,10 @@ static int names(ttb_rails *r, const char *s) {
 static int band(const char *s, double *lo, double *hi) {
   char *end;
   errno = 0;
-  *lo = strtod(s, &end);
+  *lo = ttb_strtod(s, &end);
   if (end == s || *end != ':' || errno) return -1;
   s = end + 1;
-  *hi = strtod(s, &end);
+  *hi = ttb_strtod(s, &end);
   return end == s || *end != '\0' || errno ? -1 : 0;
 }
 
@@ -65,13 +66,6 @@ static int seed(const char *s, uint64_t *v) {
   if (end == s || *end != '\0' || errno) return -1;
   *v = (uint64_t)u;
   return 0;
-}
-
-static int number(const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  return end == s || *end != '\0' || errno == ERANGE || !isfinite(*v) ? -1 : 0;
 }
 
 int ttb_rails_option(ttb_rails *r, const char *key, const char *value, const char *shown,
@@ -105,7 +99,7 @@ int ttb_rails_option(ttb_rails *r, const char *key, const char *value, const cha
   else
     return ttb_fail(err, TTB_EINVAL, "unknown option %s (spectrum, amplitude, band, from, length, "
                     "dx, seed, correlation, names)", shown);
-  if (number(value, num))
+  if (ttb_number(value, num))
     return ttb_fail(err, TTB_EINVAL, "%s expects a number, got '%.100s'", shown, value);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "ttb_fs.h"
+#include "ttb_number.h"
 
 #define TTB_TABLE_MAX (1L << 30) /* a data file beyond 1 GiB is refused */
 
@@ -171,10 +172,8 @@ const char *ttb_table_where(const ttb_table *t, long r, int c, char *buf, int si
 
 int ttb_table_number(const ttb_table *t, long r, int c, double *v, ttb_error *err) {
   const char *s = ttb_table_text(t, r, c);
-  char *end, where[512];
-  errno = 0;
-  *v = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(*v))
+  char where[512];
+  if (ttb_number(s, v))
     return ttb_fail(err, TTB_EINVAL, "%s: '%.40s%s' is not a finite number",
                     ttb_table_where(t, r, c, where, sizeof where), s, strlen(s) > 40 ? "..." : "");
   return 0;
