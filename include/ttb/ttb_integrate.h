@@ -53,6 +53,8 @@ typedef enum ttb_linear_solver {
 
 /* The solver called name ("auto", "dense", "sparse"); -1 for another name. */
 int ttb_linear_solver_find(const char *name);
+/* The name of ls, as ttb_linear_solver_find reads it. */
+const char *ttb_linear_solver_name(ttb_linear_solver ls);
 
 /*
  * Event functions g_i(t, x), i = 0 .. n-1, whose zero crossings the

@@ -68,6 +68,9 @@ static void integrator_line(const ttb_sweep *s, text *t) {
   if (o->h_min > 0.0) add(t, " h_min=%s", ttb_number_text(o->h_min, a, sizeof a));
   if (o->h_max > 0.0) add(t, " h_max=%s", ttb_number_text(o->h_max, a, sizeof a));
   if (ttb_stepper_adaptive(o->method) && !o->pi_control) add(t, " standard-control");
+  if (o->method == ttb_bdf)
+    add(t, " max-order=%d linear-solver=%s", o->max_order ? o->max_order : TTB_BDF_ORDER,
+        ttb_linear_solver_name(o->linear_solver));
   if (o->out_dt > 0.0) add(t, " out-dt=%s", ttb_number_text(o->out_dt, a, sizeof a));
   if (o->out_every > 1) add(t, " out-every=%ld", o->out_every);
   if (s->t_end > 0.0) add(t, " t-end=%s", ttb_number_text(s->t_end, a, sizeof a));

@@ -105,11 +105,17 @@ const ttb_stepper_type *ttb_stepper_find(const char *name) {
 
 const char *ttb_stepper_names(void) { return "rk4, dopri5 or bdf"; }
 
+static const char *const linear_solver_names[] = {"auto", "dense", "sparse"};
+
 int ttb_linear_solver_find(const char *name) {
-  if (strcmp(name, "auto") == 0) return TTB_LINEAR_AUTO;
-  if (strcmp(name, "dense") == 0) return TTB_LINEAR_DENSE;
-  if (strcmp(name, "sparse") == 0) return TTB_LINEAR_SPARSE;
+  int k;
+  for (k = 0; k < 3; k++)
+    if (strcmp(name, linear_solver_names[k]) == 0) return k;
   return -1;
+}
+
+const char *ttb_linear_solver_name(ttb_linear_solver ls) {
+  return (unsigned)ls < 3 ? linear_solver_names[ls] : "?";
 }
 
 const char *ttb_stepper_name(const ttb_stepper_type *s) { return s->name; }
