@@ -17,7 +17,10 @@ static const char usage[] =
     "  DIR/<fit>_fit.txt (name=value, for `ttb run MODEL $(sed 's/^/--set /' FILE | grep -v '#')`),\n"
     "  DIR/<fit>_residuals.csv and DIR/<fit>_fit.png (default DIR: out)\n"
     "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
-    "                    at the start values, then stop\n";
+    "                    at the start values, then stop\n"
+    "  A time history's columns must be in s and in its output's unit. When the runs at the\n"
+    "  fitted values read an input beyond its profile, the report is printed, not written,\n"
+    "  and the exit status is 1.\n";
 
 /* The fit file's name without directory and .lua. */
 static void base_name(const char *path, char *buf, size_t size) {
@@ -94,7 +97,8 @@ int ttb_cmd_fit(int argc, char **argv) {
     fprintf(stderr, "ttb: %s\n", err.msg);
   } else {
     ttb_fit_report_print(stdout, &pb, &res, quiet ? 0 : 40);
-    if (ttb_fit_report_write(out_dir, name, &pb, &res, log, &err))
+    if (ttb_fit_problem_check_result(&pb, res.theta, &err) ||
+        ttb_fit_report_write(out_dir, name, &pb, &res, log, &err))
       fprintf(stderr, "ttb: %s\n", err.msg);
     else
       rc = 0;

@@ -217,6 +217,18 @@ static int column(const ttb_table *t, const ttb_fit_spec_data *d, const char *na
                   t->header_line, name, what, d->where);
 }
 
+/* A time history's units: the time column's `t [s]` (not for x1/L), the
+   value column's the unit of the output it is compared with (mm is not
+   fitted as m); TTB_EINVAL naming the header otherwise. */
+static int history_units(const ttb_table *t, const ttb_model *m, int output, int position,
+                         int cval, ttb_error *err) {
+  char what[300];
+  int rc;
+  if (!position && (rc = ttb_table_check_unit(t, 0, "s", "the time", err))) return rc;
+  snprintf(what, sizeof what, "output %s", m->output_names[output]);
+  return ttb_table_check_unit(t, cval, m->output_units[output], what, err);
+}
+
 static int history(builder *b, int ds, const ttb_fit_spec_data *d, const ttb_table *t,
                    ttb_error *err) {
   const ttb_model *m = b->pb->m;
@@ -256,6 +268,7 @@ static int history(builder *b, int ds, const ttb_fit_spec_data *d, const ttb_tab
     cval = 1;
   }
   if (!rc && d->weights) rc = column(t, d, d->weights, "the weights column", &cw, err);
+  if (!rc) rc = history_units(t, m, o.output, position, cval, err);
   if (rc) return rc;
   for (r = 0; r < t->nrow; r++) {
     double tt, w = 1.0;
@@ -596,27 +609,65 @@ static int rails_range(ttb_fit_problem *pb, const ttb_fit_spec *sp, ttb_instance
   return 0;
 }
 
-/* Every run's positions lie within its profiles, at the runs' start values. */
+/* Run r's positions lie within its profiles and rails at parameters p (in
+   holds p): 0, or TTB_EINVAL "<where> input|irregularity: run (<label>):
+   ..." with where the line of its rails, else inputs_where. The inputs are
+   detached again. */
+static int run_coverage(const ttb_fit_problem *pb, int r, ttb_instance *in,
+                        const char *inputs_where, ttb_error *err) {
+  const ttb_fit_run *run = &pb->runs[r];
+  int k, rc;
+  if (!(rc = ttb_fit_problem_attach(pb, r, in, err)) && !(rc = ttb_instance_update(in, err)) &&
+      (rc = ttb_instance_check_inputs(in, 0.0, run->t_end, err))) {
+    char msg[TTB_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
+    rc = ttb_fail(err, rc, "%s %s: run (%s): %s", run->rails ? run->rails_where : inputs_where,
+                  run->rails ? "irregularity" : "input", run->label, msg);
+  }
+  for (k = 0; k < pb->m->ninput; k++) ttb_instance_attach(in, pb->m->input_names[k], NULL, NULL);
+  return rc;
+}
+
+/* Every run's positions lie within its profiles, at the runs' start values
+   (the rails' range found there). */
 static int coverage(ttb_fit_problem *pb, const ttb_fit_spec *sp, ttb_error *err) {
   ttb_instance *in;
-  int r, k, rc = 0;
+  int r, rc = 0;
   if (!(in = ttb_instance_new(pb->m, err))) return TTB_ENOMEM;
   for (r = 0; r < pb->nruns && !rc; r++) {
     if (!pb->nprofiles && !pb->runs[r].rails) continue;
     ttb_instance_set_params(in, pb->runs[r].p);
-    if ((rc = rails_range(pb, sp, in, r, err)) || (rc = ttb_fit_problem_attach(pb, r, in, err)))
-      break;
-    if (!(rc = ttb_instance_update(in, err)) &&
-        (rc = ttb_instance_check_inputs(in, 0.0, pb->runs[r].t_end, err))) {
-      char msg[TTB_ERROR_MAX];
-      snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
-      rc = ttb_fail(err, rc, "%s %s: run (%s): %s",
-                    pb->runs[r].rails ? pb->runs[r].rails_where : sp->inputs_where,
-                    pb->runs[r].rails ? "irregularity" : "input", pb->runs[r].label, msg);
-    }
-    for (k = 0; k < pb->m->ninput; k++) ttb_instance_attach(in, pb->m->input_names[k], NULL, NULL);
+    if (!(rc = rails_range(pb, sp, in, r, err)))
+      rc = run_coverage(pb, r, in, sp->inputs_where, err);
   }
   ttb_instance_free(in);
+  return rc;
+}
+
+int ttb_fit_problem_check_result(const ttb_fit_problem *pb, const double *theta,
+                                 ttb_error *err) {
+  ttb_instance *in;
+  double *p = malloc(sizeof(double) * (size_t)pb->m->np);
+  int r, k, rc = 0;
+  if (!p || !(in = ttb_instance_new(pb->m, err))) {
+    free(p);
+    return ttb_fail(err, TTB_ENOMEM, "out of memory");
+  }
+  for (r = 0; r < pb->nruns && !rc; r++) {
+    if (!pb->nprofiles && !pb->runs[r].rails) continue;
+    memcpy(p, pb->runs[r].p, sizeof(double) * (size_t)pb->m->np);
+    for (k = 0; k < pb->nf; k++) p[pb->par[k].index] = ttb_fit_param_value(pb, k, theta[k]);
+    ttb_instance_set_params(in, p);
+    if ((rc = run_coverage(pb, r, in, pb->inputs_where, err))) {
+      char msg[TTB_ERROR_MAX];
+      snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
+      rc = ttb_fail(err, rc, "at the fitted values: %s\nthe fit's runs there read their inputs "
+                    "where they have no data: the result is not valid; lengthen the profiles or "
+                    "bound the parameters (lower, upper)", msg);
+    }
+  }
+  ttb_instance_free(in);
+  free(p);
   return rc;
 }
 
@@ -658,6 +709,7 @@ int ttb_fit_problem_build(const ttb_model *m, const ttb_fit_spec *spec, ttb_fit_
   memset(pb, 0, sizeof *pb);
   memset(&b, 0, sizeof b);
   pb->m = m;
+  snprintf(pb->inputs_where, sizeof pb->inputs_where, "%s", spec->inputs_where);
   b.pb = pb;
   b.spec = spec;
   if (!(b.base = malloc(sizeof(double) * (size_t)(m->np + 1))) ||

@@ -70,6 +70,7 @@ typedef struct ttb_fit_problem {
   const ttb_model *m;
   ttb_fit_profile *profiles;
   int nprofiles;
+  char inputs_where[TTB_WHERE_MAX]; /* "fit.lua:3:", where input { } gives them */
   int nf;
   ttb_fit_param *par;
   int nruns;
@@ -94,6 +95,12 @@ void ttb_fit_problem_free(ttb_fit_problem *pb);
 
 /* Attaches the problem's input profiles, and run r's rails, to in. */
 int ttb_fit_problem_attach(const ttb_fit_problem *pb, int r, ttb_instance *in, ttb_error *err);
+
+/* The coverage check of ttb_fit_problem_build at theta, the result of a fit
+   (a fitted speed or length moves what a run reads): TTB_EINVAL naming the
+   run, the input and the positions beyond its data. */
+int ttb_fit_problem_check_result(const ttb_fit_problem *pb, const double *theta,
+                                 ttb_error *err);
 
 /* theta of the start values; bounds of theta (+-HUGE_VAL when none). */
 void ttb_fit_theta_start(const ttb_fit_problem *pb, double *theta);

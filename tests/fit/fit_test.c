@@ -16,14 +16,14 @@ void fit_test_write(const char *path, const char *text) {
   }
 }
 
-void fit_test_grid(const char *path, double dt, int n) {
+void fit_test_grid(const char *path, const char *unit, double dt, int n) {
   FILE *fp = fopen(path, "w");
   int k;
   if (!fp) {
     fprintf(stderr, "cannot write %s\n", path);
     exit(2);
   }
-  fputs("t [s],y [m]\n", fp);
+  fprintf(fp, "t [s],y [%s]\n", unit);
   for (k = 0; k <= n; k++) fprintf(fp, "%.10g,0\n", k * dt);
   fclose(fp);
 }

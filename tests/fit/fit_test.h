@@ -13,8 +13,9 @@
 /* Writes text to path; exits the test on failure. */
 void fit_test_write(const char *path, const char *text);
 
-/* A time-history CSV "t [s],y [m]" of zeros at t = k dt, k = 0..n. */
-void fit_test_grid(const char *path, double dt, int n);
+/* A time-history CSV "t [s],y [unit]" of zeros at t = k dt, k = 0..n (the
+   unit of the output it stands for: ttb fit checks it). */
+void fit_test_grid(const char *path, const char *unit, double dt, int n);
 
 /* Writes fit file `path` with `text` and loads it (model shipped or a model
    file) into pb; returns the status, the message in err. */

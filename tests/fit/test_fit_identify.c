@@ -26,7 +26,7 @@ int main(int argc, char **argv) {
            "data { \"id_grid.csv\", output = \"ya\" }\n"
            "solver { method = \"rk4\", dt = 1e-3, tolerance = 1e-14 }\n",
            argv[1]);
-  fit_test_grid("id_grid.csv", 0.01, 500);
+  fit_test_grid("id_grid.csv", "m", 0.01, 500);
   if (fit_test_load("id_fit.lua", fit, &pb, &h, &err)) {
     TEST_FAIL_("%s", err.msg);
     return test_report("fit_identify");

@@ -18,6 +18,10 @@
  * second data set without it, whose runs see smooth rails (y = 0): c is
  * recovered to 1e-6, so both routes feed the model the same profile, and
  * only to the runs of their own set.
+ *
+ * Coverage at a fit's result (ttb_fit_problem_check_result): fitting v, the
+ * run reads the profile (to 210 m) up to v 10 s: at v = 20 m/s within it, at
+ * v = 22 m/s up to 220 m, beyond it, which is refused naming the input.
  */
 #include <complex.h>
 #include <math.h>
@@ -41,7 +45,8 @@ static const char model[] =
     "-- profile_follower with its damper fitted\n"
     "local p = params {\n"
     "  m = { 250, \"kg\", \"mass\" }, k = { 1e5, \"N/m\", \"spring\" },\n"
-    "  c = { 2000, \"N s/m\", \"damper\", fit = true }, v = { 20, \"m/s\", \"speed\" },\n"
+    "  c = { 2000, \"N s/m\", \"damper\", fit = true },\n"
+    "  v = { 20, \"m/s\", \"speed\", fit = true },\n"
     "}\n"
     "local zeta = input(\"zeta\", \"m\", \"profile under the spring's foot\")\n"
     "local y = coord(\"y\", \"m\", \"mass displacement\")\n"
@@ -182,6 +187,32 @@ static void test_rails(void) {
                           "profile of input zeta ends at x = 50 m");
 }
 
+static void test_result_coverage(void) {
+  static const char text[] =
+      "model \"profile_fit.lua\"\n"
+      "fit { \"v\", start = 20, lower = 1, upper = 100 }\n"
+      "input { zeta = \"rail.csv\" }\n"
+      "data { \"steady.csv\", output = \"y\" }\n";
+  ttb_fit_problem pb;
+  ttb_model_handle h;
+  ttb_error err;
+  double theta;
+  if (fit_test_load("fit_cover.lua", text, &pb, &h, &err)) {
+    TEST_FAIL_("%s", err.msg);
+    return;
+  }
+  theta = 20;
+  CHECK_INT(ttb_fit_problem_check_result(&pb, &theta, &err), TTB_OK);
+  theta = 22;
+  CHECK_INT(ttb_fit_problem_check_result(&pb, &theta, &err), TTB_EINVAL);
+  printf("beyond the profile at the result: %s\n", err.msg);
+  CHECK_CONTAINS(err.msg, "at the fitted values: fit_cover.lua:3: input: run (defaults): rail.csv:");
+  CHECK_CONTAINS(err.msg, "the profile of input zeta ends at x = 2");
+  CHECK_CONTAINS(err.msg, "up to x = 220 m (at t = 10 s)");
+  ttb_fit_problem_free(&pb);
+  ttb_model_close(&h);
+}
+
 int main(void) {
   ttb_fit_problem pb;
   ttb_model_handle h;
@@ -216,5 +247,6 @@ int main(void) {
   CHECK_CONTAINS(err.msg, "fit_input.lua:3: input: model profile_fit has no input 'zeto'; did "
                           "you mean 'zeta'?");
   test_rails();
+  test_result_coverage();
   return test_report("fit_input");
 }

@@ -45,7 +45,7 @@ int main(void) {
   double theta[2] = {log(0.5), log(0.2)};
   int within1[2] = {0, 0}, within2[2] = {0, 0}, s, k;
 
-  fit_test_grid("rec_grid.csv", 0.02, 300);
+  fit_test_grid("rec_grid.csv", "m", 0.02, 300);
   if (fit_test_load("rec_two_mass.lua", two_mass, &pb, &h, &err)) {
     TEST_FAIL_("%s", err.msg);
     return test_report("fit_recover");
@@ -73,11 +73,12 @@ int main(void) {
   ttb_fit_problem_free(&pb);
   ttb_model_close(&h);
 
-  fit_test_grid("rec3_grid.csv", 0.02, 200);
+  fit_test_grid("rec3_grid.csv", "m", 0.02, 200);
+  fit_test_grid("rec3_acc_grid.csv", "m/s^2", 0.02, 200);
   if (fit_test_load("rec_three_mass.lua",
                     "model \"three_mass\"\n"
                     "fit { \"c\", start = 8000, lower = 10, upper = 1e6, log = true }\n"
-                    "data { \"rec3_grid.csv\", output = \"body_acc\" }\n"
+                    "data { \"rec3_acc_grid.csv\", output = \"body_acc\" }\n"
                     "data { \"rec3_grid.csv\", output = \"midspan\" }\n"
                     "solver { method = \"rk4\", dt = 1e-3, t_end = 4, tolerance = 1e-14 }\n",
                     &pb, &h, &err)) {

@@ -59,14 +59,15 @@ static void check_ttbi(const char *fit, const char *obs) {
 
 int main(void) {
   int i, j;
-  fit_test_grid("sens_grid.csv", 0.01, 300);
+  fit_test_grid("sens_grid.csv", "m", 0.01, 300);
+  fit_test_grid("sens_force_grid.csv", "N", 0.01, 300);
   fit_test_write("sens_features.csv", "quantity,value,W\ny2_max,0,15\ny1_rms,0,12\n");
   check("sens_two_mass.lua",
         "model \"two_mass_chain\"\n"
         "fit { \"c1\", start = 0.8, lower = 0.01, upper = 10 }\n"
         "fit { \"c2\", start = 0.3, lower = 0.01, upper = 10, log = true }\n"
         "data { \"sens_grid.csv\", output = \"y1\" }\n"
-        "data { \"sens_grid.csv\", output = \"spring2_force\", set = { F0 = 2 } }\n"
+        "data { \"sens_force_grid.csv\", output = \"spring2_force\", set = { F0 = 2 } }\n"
         "features { \"sens_features.csv\" }\n"
         "solver { method = \"rk4\", dt = 1e-3, t_end = 3, feature_outputs = 300 }\n",
         1e-5);
@@ -85,18 +86,20 @@ int main(void) {
         "solver { method = \"bdf\", linear_solver = \"sparse\", max_order = 5, rtol = 1e-12,\n"
         "         atol = 1e-15, t_end = 3 }\n",
         1e-4);
-  fit_test_grid("sens3_grid.csv", 0.01, 400);
+  fit_test_grid("sens3_grid.csv", "m", 0.01, 400);
+  fit_test_grid("sens3_acc_grid.csv", "m/s^2", 0.01, 400);
+  fit_test_grid("sens3_force_grid.csv", "N", 0.01, 400);
   fit_test_write("sens3_features.csv", "quantity,value\nbody_acc_max,0\nmidspan_rms,0\n");
   check("sens_three_mass.lua",
         "model \"three_mass\"\n"
         "fit { \"c\", start = 3000, lower = 1, upper = 1e5, log = true }\n"
-        "data { \"sens3_grid.csv\", output = \"body_acc\" }\n"
+        "data { \"sens3_acc_grid.csv\", output = \"body_acc\" }\n"
         "data { \"sens3_grid.csv\", output = \"body_disp\" }\n"
-        "data { \"sens3_grid.csv\", output = \"front_wheel_load\", set = { v = 8 } }\n"
+        "data { \"sens3_force_grid.csv\", output = \"front_wheel_load\", set = { v = 8 } }\n"
         "features { \"sens3_features.csv\" }\n"
         "solver { method = \"rk4\", dt = 1e-3, t_end = 4 }\n",
         1e-5);
-  fit_test_grid("sensi_grid.csv", 0.01, 276);
+  fit_test_grid("sensi_grid.csv", "m", 0.01, 276);
   fit_test_write("sensi_features.csv", "quantity,value\ncar_disp_max,0\ncar_acc_rms,0\n"
                                        "daf_max,0\n");
   check_ttbi(TTBI_XI TTBI_C TTBI_H, "data { \"sensi_grid.csv\", output = \"midspan_right\" }\n");
