@@ -48,6 +48,11 @@ int ttb_instance_attach_modes(ttb_instance *in, const char *bridge, const char *
 /* One "NAME=MODES.csv,SHAPES.csv" (as --modes takes it). */
 int ttb_instance_modes_assign(ttb_instance *in, const char *assignment, ttb_error *err);
 
+/* Whether parameter `param` is one that the mode files of bridge `bridge`
+   provide: <bridge>_f<j>, <bridge>_m<j> or <bridge>_zeta<j>, j >= 1 (also a
+   mode the files do not list: its shape is then zero). */
+int ttb_bridge_modes_param(const char *bridge, const char *param);
+
 /* A bridge's modes, for ttb_bridge_modes_write: n modes with f, m, zeta,
    the shape of mode j along line l at x by shape(ctx, l, j, x). */
 typedef struct ttb_bridge_modal_data {

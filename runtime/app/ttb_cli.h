@@ -59,12 +59,15 @@ int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs
 #define TTB_CLI_INPUT_USAGE                                                                \
   "  --input NAME=FILE  input NAME of the model (ttb info lists them, e.g. zeta_R) from\n"  \
   "                     FILE.csv: header 'x [m], NAME [unit]', rows of position and value\n" \
-  "                     in any spacing (repeatable; an input not given is zero)\n"
+  "                     in any spacing (repeatable, once per NAME; an input not given\n"      \
+  "                     is zero)\n"
 #define TTB_CLI_MODES_USAGE                                                                \
   "  --modes NAME=MODES.csv,SHAPES.csv\n"                                                   \
   "                     bridge NAME given by its modes (models/ttb/modal_bridge.lua):\n"     \
   "                     MODES.csv 'mode, f [Hz], m [kg], zeta [1]', one row per mode;\n"     \
   "                     SHAPES.csv 'x [m], R_1 [1], ...', column LINE_MODE the shape of\n"   \
-  "                     MODE along rail line LINE (docs/bridges.md; repeatable)\n"
+  "                     MODE along rail line LINE (docs/bridges.md; repeatable, once\n"    \
+  "                     per NAME; its parameters\n"                                         \
+  "                     NAME_f1, NAME_m1, NAME_zeta1, ... cannot also be --set)\n"
 
 #endif

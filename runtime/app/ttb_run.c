@@ -52,14 +52,52 @@ static int output_columns(const ttb_model *m, const char *list, int *cols, int *
   return 0;
 }
 
+/* The name before '=' of assignment "NAME=..." into buf (size bytes). */
+static const char *name_of(const char *assignment, char *buf, size_t size) {
+  snprintf(buf, size, "%.*s", (int)strcspn(assignment, "="), assignment);
+  return buf;
+}
+
+/* TTB_EINVAL when two of items[0..n) ("NAME=...", from option opt) name
+   the same NAME: the later would silently replace the earlier. */
+static int given_twice(const char *opt, const char *const *items, int n, ttb_error *err) {
+  char a[256], b[256];
+  int i, k;
+  for (i = 0; i < n; i++)
+    for (k = 0; k < i; k++)
+      if (strcmp(name_of(items[i], a, sizeof a), name_of(items[k], b, sizeof b)) == 0)
+        return ttb_fail(err, TTB_EINVAL, "%s %s is given twice (%.200s and %.200s): give it once",
+                        opt, a, items[k], items[i]);
+  return 0;
+}
+
+/* TTB_EINVAL when an override sets a parameter that a bridge's mode files
+   provide (ttb_bridge_modes_param): the files would silently replace it. */
+static int set_by_modes(const ttb_run_opts *o, ttb_error *err) {
+  char bridge[256], param[256];
+  int i, k;
+  for (i = 0; i < o->nmodes; i++)
+    for (k = 0; k < o->nsets; k++)
+      if (ttb_bridge_modes_param(name_of(o->modes[i], bridge, sizeof bridge),
+                                 name_of(o->sets[k], param, sizeof param)))
+        return ttb_fail(err, TTB_EINVAL, "--set %.200s: parameter %s of bridge %s is given by "
+                        "its mode files (--modes %.200s): change it there, or drop the --set",
+                        o->sets[k], param, bridge, o->modes[i]);
+  return 0;
+}
+
 /* The instance set up for the run: overrides, input profiles, work array,
    end time and the initial state; and the defaulted output schedule. */
 static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *io,
                    ttb_error *err) {
   const ttb_model *m = in->model;
   int i, rc;
+  if ((rc = given_twice("--input", o->inputs, o->ninputs, err)) ||
+      (rc = given_twice("--modes", o->modes, o->nmodes, err)))
+    return rc;
   for (i = 0; i < o->nsets; i++)
     if ((rc = ttb_instance_assign(in, o->sets[i], err))) return rc;
+  if ((rc = set_by_modes(o, err))) return rc;
   for (i = 0; i < o->ninputs; i++)
     if ((rc = ttb_instance_input_assign(in, o->inputs[i], err))) return rc;
   for (i = 0; i < o->nmodes; i++)

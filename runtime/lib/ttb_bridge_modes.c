@@ -218,6 +218,21 @@ int ttb_instance_modes_assign(ttb_instance *in, const char *assignment, ttb_erro
   return ttb_instance_attach_modes(in, name, modes, comma + 1, err);
 }
 
+int ttb_bridge_modes_param(const char *bridge, const char *param) {
+  size_t n = strlen(bridge);
+  int i;
+  if (strncmp(param, bridge, n) != 0 || param[n] != '_') return 0;
+  param += n + 1;
+  for (i = 1; i < 4; i++) {
+    size_t len = strlen(col_name[i]);
+    const char *j = param + len;
+    if (strncmp(param, col_name[i], len) == 0 && *j >= '1' && *j <= '9' &&
+        j[strspn(j, "0123456789")] == '\0')
+      return 1;
+  }
+  return 0;
+}
+
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err) {
