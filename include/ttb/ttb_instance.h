@@ -51,9 +51,11 @@ typedef struct ttb_samples {
 } ttb_samples;
 
 /* An attached input (private): its samples (owned), s.x NULL for the
-   uniform grid x0 + j h. */
+   uniform grid x0 + j h; zero_beyond for one that is meant to be zero
+   outside its samples (a mode shape), which the coverage check passes. */
 typedef struct ttb_input_store {
   double x0, h;
+  int zero_beyond;
   ttb_samples s;
 } ttb_input_store;
 
@@ -99,6 +101,12 @@ int ttb_instance_attach(ttb_instance *in, const char *name, const ttb_profile *p
 int ttb_instance_attach_samples(ttb_instance *in, const char *name, const ttb_samples *s,
                                 ttb_error *err);
 
+/* The same for samples of a function that is zero beyond them (a bridge's
+   mode shape off the deck): ttb_instance_check_inputs does not ask them to
+   cover the positions the model reads. */
+int ttb_instance_attach_shape(ttb_instance *in, const char *name, const ttb_samples *s,
+                              ttb_error *err);
+
 /* Reads the profile of input `name` from a CSV file (ttb_profile_read) and
    attaches it. */
 int ttb_instance_attach_file(ttb_instance *in, const char *name, const char *path,
@@ -113,8 +121,9 @@ int ttb_instance_input_assign(ttb_instance *in, const char *assignment, ttb_erro
 long ttb_instance_input_range(const ttb_instance *in, int k, double *first, double *last);
 
 /*
- * Checks that every attached input covers the positions at which the model
- * reads it for t in [t0, t1] (the instance updated): TTB_EINVAL otherwise,
+ * Checks that every attached input (but a shape: ttb_instance_attach_shape)
+ * covers the positions at which the model reads it for t in [t0, t1] (the
+ * instance updated): TTB_EINVAL otherwise,
  * naming the input, its file and line, the positions it covers and those
  * the model reads, and when. The model is a black box here: at 65 times
  * in [t0, t1] and two states (x0 and a fixed small one), its rhs and

@@ -66,8 +66,8 @@ int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs
   "                     bridge NAME given by its modes (models/ttb/modal_bridge.lua):\n"     \
   "                     MODES.csv 'mode, f [Hz], m [kg], zeta [1]', one row per mode;\n"     \
   "                     SHAPES.csv 'x [m], R_1 [1], ...', column LINE_MODE the shape of\n"   \
-  "                     MODE along rail line LINE (docs/bridges.md; repeatable, once\n"    \
-  "                     per NAME; its parameters\n"                                         \
+  "                     MODE along rail line LINE, zero beyond the samples\n"                \
+  "                     (docs/bridges.md; repeatable, once per NAME; its parameters\n"       \
   "                     NAME_f1, NAME_m1, NAME_zeta1, ... cannot also be --set)\n"
 
 #endif

@@ -187,7 +187,7 @@ static int read_shapes(ttb_instance *in, const bridge *b, const char *path, int 
       snprintf(what, sizeof what, "the shape of mode %d along line %.*s", j, (int)b->line_len[l],
                b->line[l]);
       if ((rc = ttb_profile_from_table(&t, c, what, "1", &d, err))) goto done;
-      rc = ttb_instance_attach_samples(in, input, &d.s, err);
+      rc = ttb_instance_attach_shape(in, input, &d.s, err);
       ttb_profile_data_free(&d);
       if (rc) goto done;
     }

@@ -110,6 +110,15 @@ int ttb_instance_attach_samples(ttb_instance *in, const char *name, const ttb_sa
   return attach(in, name, s ? &st : NULL, err);
 }
 
+int ttb_instance_attach_shape(ttb_instance *in, const char *name, const ttb_samples *s,
+                              ttb_error *err) {
+  ttb_input_store st;
+  memset(&st, 0, sizeof st);
+  st.s = *s;
+  st.zero_beyond = 1;
+  return attach(in, name, &st, err);
+}
+
 int ttb_instance_attach_file(ttb_instance *in, const char *name, const char *path,
                              ttb_error *err) {
   ttb_profile_data d;
@@ -299,7 +308,7 @@ int ttb_instance_check_inputs(const ttb_instance *in, double t0, double t1, ttb_
     const ttb_input_store *st = &in->inputs[k];
     double a, b, lo = NAN, hi = NAN, t_lo = 0, t_hi = 0;
     probe pb;
-    if (!st->s.n) continue;
+    if (!st->s.n || st->zero_beyond) continue;
     a = position(st, 0), b = position(st, st->s.n - 1);
     if ((rc = probe_init(&pb, in, k, err))) return rc;
     for (s = 0; s <= PROBE_TIMES; s++) {
