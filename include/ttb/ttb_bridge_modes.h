@@ -66,7 +66,11 @@ typedef struct ttb_bridge_modal_data {
 
 /* Writes the two files ttb_instance_attach_modes reads, each atomically
    (ttb_fs.h): modes_path with the comment line `comment` (NULL: none) and
-   shapes_path sampled at x[0..nx) (increasing); 17 significant digits. */
+   shapes_path sampled at x[0..nx) (increasing); 17 significant digits.
+   TTB_EINVAL, writing nothing, for data ttb_instance_attach_modes would
+   refuse or misread: a frequency or mass that is not positive and finite, a
+   damping ratio outside [0, 1), a shape value that is not finite, a line
+   named twice. */
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err);

@@ -39,9 +39,12 @@ static const char usage[] =
     "                     b = 2 Z / (w1 + w2) (instead of --zeta)\n"
     "  --elements E       per span (default 50; the frequencies err by about\n"
     "                     (beta l)^4 / 1440, beta l = pi / elements per half-wave)\n"
-    "  --lines R,L        rail lines over the deck (default R,L: the shipped models')\n"
+    "  --lines R,L        rail lines over the deck, distinct (default R,L: the shipped\n"
+    "                     models')\n"
     "  --dx H             spacing of the shape samples [m] (default: the shortest span / 400)\n"
-    "  --out DIR          (default out/)\n";
+    "  --out DIR          (default out/)\n"
+    "  A frequency or modal mass that is not positive and finite (supports far stiffer\n"
+    "  than the beam) stops the command; nothing is written.\n";
 
 typedef struct options {
   double span[MAX_SPANS];
@@ -103,8 +106,11 @@ static int supports(const char *s, options *o) {
   }
 }
 
+/* The comma-separated names of s into o->lines; -1 for one that is not an
+   identifier, or is given twice (two columns of one name). */
 static int lines(const char *s, options *o) {
   char *p;
+  int k;
   snprintf(o->lines_text, sizeof o->lines_text, "%s", s);
   snprintf(o->lines_shown, sizeof o->lines_shown, "%s", s);
   o->nlines = 0;
@@ -115,6 +121,8 @@ static int lines(const char *s, options *o) {
       if (!(p[i] == '_' || (p[i] >= 'a' && p[i] <= 'z') || (p[i] >= 'A' && p[i] <= 'Z') ||
             (i > 0 && p[i] >= '0' && p[i] <= '9')))
         return -1;
+    for (k = 0; k < o->nlines; k++)
+      if (strlen(o->lines[k]) == len && strncmp(o->lines[k], p, len) == 0) return -1;
     o->lines[o->nlines++] = p;
     if (!p[len]) return 0;
     p[len] = '\0';
@@ -162,7 +170,8 @@ static int parse(int argc, char **argv, options *o) {
       o->zeta = z[0], o->f1 = z[1], o->f2 = z[2], o->rayleigh = 1;
     } else if (strcmp(a, "--lines") == 0) {
       if (lines(v, o))
-        return ttb_cli_usage("--lines takes up to 16 names (letters, digits, _), got '%s'", v);
+        return ttb_cli_usage("--lines takes up to 16 distinct names (letters, digits, _), got "
+                             "'%s'", v);
     } else if (strcmp(a, "--dx") == 0) rc = ttb_cli_number(a, v, &o->dx);
     else if (strcmp(a, "--out") == 0) o->out = v;
     else return ttb_cli_usage("unknown option %s", a);
@@ -249,13 +258,13 @@ int ttb_cmd_bridge_modes(int argc, char **argv) {
   length = ttb_fe_beam_length(&b);
   for (s = 0, shortest = o.span[0]; s < o.nspan; s++) shortest = fmin(shortest, o.span[s]);
   if (o.dx == 0) o.dx = shortest / 400;
-  nx = (long)ceil(length / o.dx) + 1;
-  if (nx > MAX_SAMPLES) {
-    fprintf(stderr, "ttb: --dx %g: %ld samples over %g m, more than %d\n", o.dx, nx, length,
-            MAX_SAMPLES);
+  if (!(ceil(length / o.dx) + 1 <= MAX_SAMPLES)) {
+    fprintf(stderr, "ttb: --dx %g: %.3g samples over %g m, more than %d\n", o.dx,
+            ceil(length / o.dx) + 1, length, MAX_SAMPLES);
     ttb_fe_modes_free(&md);
     return TTB_EXIT_USAGE;
   }
+  nx = (long)ceil(length / o.dx) + 1;
   zeta = malloc(sizeof *zeta * (size_t)md.n);
   x = malloc(sizeof *x * (size_t)nx);
   rc = !zeta || !x ? (fprintf(stderr, "ttb: out of memory\n"), -1) : damping(&o, &md, zeta);

@@ -44,7 +44,8 @@ static const char usage[] =
     "  --seed N           0 to 2^64 - 1 (default 1)\n"
     "  --correlation R    of the left rail with the right, -1 to 1 (default 0: independent\n"
     "                     rails; 1: identical)\n"
-    "  --names R[,L]      the columns (default zeta_R,zeta_L; one name: one rail)\n"
+    "  --names R[,L]      the columns (default zeta_R,zeta_L; one name: one rail; two\n"
+    "                     distinct names, not x)\n"
     "  --out FILE.csv     (default out/irregularity.csv; FILE.png beside it)\n"
     "  --no-plot          write no figure (an older FILE.png is removed)\n";
 
@@ -71,6 +72,10 @@ static int parse(int argc, char **argv, options *o) {
     else if (ttb_rails_option(&o->r, a + 2, v, a, &err)) return ttb_cli_usage("%s", err.msg);
   }
   if (ttb_rails_check(&o->r, &err)) return ttb_cli_usage("%s", err.msg);
+  for (i = 0; i < o->r.nrails; i++)
+    if (strcmp(o->r.names[i], "x") == 0)
+      return ttb_cli_usage("%s", "--names: x is the file's position column: call the rails "
+                           "otherwise");
   return 0;
 }
 

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ttb_bridge_modes.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -233,13 +234,40 @@ int ttb_bridge_modes_param(const char *bridge, const char *param) {
   return 0;
 }
 
+/* TTB_EINVAL naming the first value of d that read_modes would refuse (a
+   frequency or mass that is not positive and finite, a damping ratio
+   outside [0, 1)), or a shape value that is not finite, or a line twice. */
+static int writable(const ttb_bridge_modal_data *d, const double *x, long nx, ttb_error *err) {
+  long i;
+  int j, l;
+  for (j = 0; j < d->n; j++) {
+    const double v[3] = {d->f[j], d->m[j], d->zeta[j]};
+    for (i = 0; i < 3; i++)
+      if (i < 2 ? !(v[i] > 0 && isfinite(v[i])) : !(v[i] >= 0 && v[i] < 1))
+        return ttb_fail(err, TTB_EINVAL, "mode %d: %s %g%s%s %s: not written", j + 1,
+                        col_what[i + 1], v[i], i < 2 ? " " : "", i < 2 ? col_unit[i + 1] : "",
+                        i < 2 ? "is not a positive finite number" : "does not lie in [0, 1)");
+  }
+  for (l = 0; l < d->nlines; l++)
+    for (j = 0; j < l; j++)
+      if (strcmp(d->lines[j], d->lines[l]) == 0)
+        return ttb_fail(err, TTB_EINVAL, "line %s is given twice", d->lines[l]);
+  for (l = 0; l < d->nlines; l++)
+    for (j = 0; j < d->n; j++)
+      for (i = 0; i < nx; i++)
+        if (!isfinite(d->shape(d->ctx, l, j, x[i])))
+          return ttb_fail(err, TTB_EINVAL, "the shape of mode %d along line %s at x = %g m is not "
+                          "a finite number: not written", j + 1, d->lines[l], x[i]);
+  return 0;
+}
+
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err) {
   ttb_atomic a;
   long i;
   int j, l, rc;
-  if ((rc = ttb_atomic_open(&a, modes_path, err))) return rc;
+  if ((rc = writable(d, x, nx, err)) || (rc = ttb_atomic_open(&a, modes_path, err))) return rc;
   if (comment) fprintf(a.fp, "# %s\n", comment);
   fputs("mode, f [Hz], m [kg], zeta [1]\n", a.fp);
   for (j = 0; j < d->n; j++)

@@ -13,6 +13,7 @@
 
 #include "ttb_fs.h"
 #include "ttb_random.h"
+#include "ttb_number.h"
 
 #define TWO_PI 6.283185307179586
 #define MAX_SAMPLES 100000000L /* a profile beyond 1e8 samples is refused */
@@ -224,6 +225,11 @@ int ttb_irregularity_write(const char *path, const ttb_irregularity_opts *o,
   char text[512];
   long j;
   int c, rc;
+  for (j = 1; j < r->n; j++)
+    if (!(r->x0 + (double)j * r->dx > r->x0 + (double)(j - 1) * r->dx))
+      return ttb_fail(err, TTB_EINVAL, "positions x = %.17g m and the next, %g m on, are the same "
+                      "number in double precision: start nearer to 0 or take a coarser spacing",
+                      r->x0 + (double)(j - 1) * r->dx, r->dx);
   if ((rc = ttb_atomic_open(&a, path, err))) return rc;
   fprintf(a.fp, "# ttb irregularity: %s; one-sided, per rad/m\n",
           ttb_spectrum_describe(&o->spectrum, text, sizeof text));
@@ -238,7 +244,7 @@ int ttb_irregularity_write(const char *path, const ttb_irregularity_opts *o,
   for (c = 0; c < nrails; c++) fprintf(a.fp, ",%s [m]", names[c]);
   fputc('\n', a.fp);
   for (j = 0; j < r->n; j++) {
-    fprintf(a.fp, "%.10g", r->x0 + (double)j * r->dx);
+    fputs(ttb_number_text(r->x0 + (double)j * r->dx, text, sizeof text), a.fp);
     for (c = 0; c < nrails; c++) fprintf(a.fp, ",%.10g", r->rail[c][j]);
     fputc('\n', a.fp);
   }

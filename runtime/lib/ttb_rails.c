@@ -89,6 +89,9 @@ int ttb_rails_option(ttb_rails *r, const char *key, const char *value, const cha
     if (names(r, value))
       return ttb_fail(err, TTB_EINVAL, "%s takes one or two identifiers, R[,L], got '%.100s'",
                       shown, value);
+    if (r->nrails == 2 && strcmp(r->names[0], r->names[1]) == 0)
+      return ttb_fail(err, TTB_EINVAL, "%s %.100s: both rails are called %s: give two names, or "
+                      "one for one rail", shown, value, r->names[0]);
     return 0;
   }
   if (strcmp(key, "amplitude") == 0) num = &r->g.spectrum.A;
