@@ -37,6 +37,7 @@ struct Frontend {
   std::string chunk;  // "@path" of the model file
   std::map<std::string, SourcePlace> taken;  // every declared name, where
   std::set<std::string> outputs;
+  SourcePlace duration_where;  // where duration() was called, once it was
 };
 
 Frontend &frontend(lua_State *L) {
@@ -481,6 +482,22 @@ int l_force(lua_State *L) {
   return 0;
 }
 
+// The options table at index idx of output `name` holds only the keys
+// `relative` and `event`: a misspelt one would be ignored silently.
+void check_output_options(lua_State *L, int idx, const std::string &name) {
+  if (!lua_istable(L, idx))
+    fail(L, "output '" + name + "': the options must be a table { relative = ..., event = ... }");
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    lua_pop(L, 1);  // the value; the key stays for lua_next
+    const char *key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : nullptr;
+    if (!key || (std::strcmp(key, "relative") != 0 && std::strcmp(key, "event") != 0))
+      fail(L, "output '" + name + "': unknown option " +
+                  (key ? "'" + shown(key) + "'" : std::string("(a key that is not a name)")) +
+                  " (relative or event)");
+  }
+}
+
 // output("name", e, "unit", { relative = true, event = true }); an event
 // output's zero crossings are located by the integrators (ttb_integrate.h).
 int l_output(lua_State *L) {
@@ -493,7 +510,8 @@ int l_output(lua_State *L) {
   o.value = to_ex(L, 2, "output");
   o.unit = text_arg(L, 3, "output '" + name + "': the unit");
   o.where = place(L);
-  if (lua_istable(L, 4)) {
+  if (!lua_isnoneornil(L, 4)) {
+    check_output_options(L, 4, name);
     lua_getfield(L, 4, "relative");
     o.relative = lua_toboolean(L, -1);
     lua_pop(L, 1);
@@ -562,6 +580,8 @@ int l_duration(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = to_ex(L, 1, "duration");
   if (depends(f.model, e).any_state()) fail(L, "duration must depend on parameters only");
+  if (f.model.has_duration) fail(L, "duration is declared twice, first at " + f.duration_where);
+  f.duration_where = place(L);
   f.model.duration = e;
   contributed(L, "duration", e);
   f.model.has_duration = true;
