@@ -71,6 +71,16 @@ int ttb_sweep_mpi_sum_others(int v) {
   return rank == 0 ? sum : 0;
 }
 
+int ttb_sweep_mpi_differs(uint64_t v) {
+  uint64_t v0 = v;
+  int mine, first = size;
+  if (!running) return -1;
+  MPI_Bcast(&v0, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  mine = v0 != v ? rank : size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return first < size ? first : -1;
+}
+
 static void reply(int to, int thread, long point) {
   MPI_Send(&point, 1, MPI_LONG, to, TAG_REPLY + thread, MPI_COMM_WORLD);
 }
@@ -171,6 +181,7 @@ int ttb_sweep_mpi_local_size(void) { return 1; }
 int ttb_sweep_mpi_threads_ok(void) { return 0; }
 int ttb_sweep_mpi_agree(int failed) { return failed ? 1 : 0; }
 int ttb_sweep_mpi_sum_others(int v) { return 0 * v; }
+int ttb_sweep_mpi_differs(uint64_t v) { return (int)(0 * v) - 1; }
 void ttb_sweep_mpi_serve(ttb_sweep_job *j) { (void)j; }
 void ttb_sweep_mpi_work(ttb_sweep_job *j, int k) { (void)j, (void)k; }
 

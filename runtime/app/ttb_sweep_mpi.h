@@ -17,6 +17,8 @@
 #ifndef TTB_SWEEP_MPI_H
 #define TTB_SWEEP_MPI_H
 
+#include <stdint.h>
+
 #include "ttb_status.h"
 #include "ttb_sweep_job.h"
 
@@ -41,6 +43,9 @@ int ttb_sweep_mpi_threads_ok(void);
 int ttb_sweep_mpi_agree(int failed);
 /* The sum of v over ranks 1 .. size - 1, on rank 0 (0 elsewhere). */
 int ttb_sweep_mpi_sum_others(int v);
+/* On every rank: -1 when v is rank 0's v on every rank, else the lowest
+   rank whose v differs (v: the hash of a rank's sweep). */
+int ttb_sweep_mpi_differs(uint64_t v);
 
 /* Rank 0's main thread: answers the other ranks' j->remote worker threads
    until each has signed off. */

@@ -7,6 +7,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "ttb_hash.h"
 #include "ttb_parallel.h"
 #include "ttb_sweep_file.h"
 #include "ttb_sweep_job.h"
@@ -138,6 +139,21 @@ static int thread_count(const ttb_sweep_run_opts *o) {
   return n;
 }
 
+/* Across ranks: every rank runs this sweep, the one rank 0 writes (the same
+   model, grid, overrides, inputs, integrator and statistics: its file
+   header), or TTB_EINVAL naming the first that does not; a rank started with
+   other arguments would mix its rows in, or read beyond a shorter axis. */
+static int same_sweep(const ttb_sweep *s, ttb_error *err) {
+  char *header = ttb_sweep_file_header(s);
+  uint64_t h = header ? ttb_hash_bytes(TTB_HASH_START, header, strlen(header)) : 0;
+  int other;
+  free(header);
+  if ((other = ttb_sweep_mpi_differs(h)) < 0) return 0;
+  return ttb_fail(err, TTB_EINVAL, "MPI rank %d was started with another sweep than rank 0's "
+                  "(its model, grid, --set, inputs, integration options or statistics differ, "
+                  "or it ran out of memory): start every rank with the same arguments", other);
+}
+
 /* Across ranks: every one set up, or the failure named on rank 0. */
 static int agree(int rc, ttb_error *err) {
   int bad = ttb_sweep_mpi_agree(rc != 0);
@@ -165,6 +181,7 @@ int ttb_sweep_run(const ttb_sweep *s, const ttb_sweep_run_opts *o, double *resul
     rc = prepare(&j, rep, err);
   if (rep->ranks > 1) {
     rc = agree(rc, err);
+    if (rc == 0) rc = same_sweep(s, err);
     j.remote = ttb_sweep_mpi_sum_others(rep->threads);
     j.serve = rank == 0;
   }

@@ -8,6 +8,9 @@ if(MPI_C_FOUND AND MPIRUN)
 endif()
 add_test(NAME sweep_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_cli.sh
   $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/tmp_cli ${mpirun})
+# MPI ranks started with other arguments are refused (test_sweep_mpi_ranks.sh).
+add_test(NAME sweep_mpi_ranks COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_mpi_ranks.sh
+  $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/tmp_mpi_ranks ${mpirun})
 
 # A C test: the program PROGRAM.c linked to the library LIB, run as test NAME.
 function(c_test name program lib)
