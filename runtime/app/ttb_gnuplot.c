@@ -20,6 +20,21 @@ void ttb_gnuplot_string(FILE *gp, const char *s) {
   fputc('\'', gp);
 }
 
+/* Whether the file at path is a whole PNG: its signature first and its IEND
+   chunk last. A gnuplot that ran out of disk space leaves a file that lacks
+   its end, and exits 0 all the same. */
+static int whole_png(const char *path) {
+  static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  unsigned char head[8], tail[12];
+  FILE *fp = fopen(path, "rb");
+  int ok = fp && fread(head, 1, 8, fp) == 8 && memcmp(head, sig, 8) == 0 &&
+           fseek(fp, -12L, SEEK_END) == 0 && fread(tail, 1, 12, fp) == 12 &&
+           memcmp(tail, iend, 12) == 0;
+  if (fp) fclose(fp);
+  return ok;
+}
+
 int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
                     ttb_gnuplot_script_fn script, const void *ctx, ttb_error *err) {
   const char *prog = getenv("TTB_GNUPLOT");
@@ -29,7 +44,7 @@ int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
   FILE *gp;
   struct stat st;
   struct sigaction ignore, old;
-  int rc;
+  int rc, wrote;
 
   if (!prog || !*prog) prog = "gnuplot";
   if (!ttb_have_program(prog))
@@ -53,9 +68,12 @@ int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
   fputs("set output\n", gp);
   rc = ttb_spawn_wait(&child, "gnuplot", err);
   sigaction(SIGPIPE, &old, NULL);
-  if (rc || stat(a.tmp, &st) != 0 || st.st_size == 0) {
+  wrote = rc == 0 && stat(a.tmp, &st) == 0 && st.st_size > 0;
+  if (!wrote || !whole_png(a.tmp)) {
     char why[TTB_ERROR_MAX];
-    snprintf(why, sizeof why, "%s", rc && err ? err->msg : "it wrote nothing");
+    snprintf(why, sizeof why, "%s", rc && err ? err->msg
+                                    : !wrote ? "it wrote nothing"
+                                             : "the PNG lacks its end (IEND chunk): a full disk?");
     ttb_atomic_abort(&a);
     return ttb_fail(err, TTB_EPLOT, "gnuplot (%s) failed writing %s: %s", prog, path, why);
   }

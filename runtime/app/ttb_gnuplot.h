@@ -18,7 +18,8 @@ typedef void (*ttb_gnuplot_script_fn)(FILE *gp, const void *ctx);
  * Writes path as a width x height PNG (sans font of font_pt points, text taken
  * literally: no enhanced-text markup) drawn by script(gp, ctx), atomically.
  * TTB_ENOGNUPLOT (nothing written) when gnuplot is not installed, so callers
- * can warn and go on; TTB_EPLOT when it fails or writes nothing.
+ * can warn and go on; TTB_EPLOT when it fails, writes nothing or writes a
+ * PNG without its end (the IEND chunk: a full disk), the old file kept.
  */
 int ttb_gnuplot_png(const char *path, int width, int height, int font_pt,
                     ttb_gnuplot_script_fn script, const void *ctx, ttb_error *err);

@@ -38,3 +38,8 @@ add_test(NAME hostile_cache_tampering
 add_test(NAME hostile_interrupted_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:ttb>
     ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run)
+
+# A plot cut short by a full disk keeps the previous set (integrity_full_disk.sh).
+add_test(NAME hostile_integrity_full_disk
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integrity_full_disk.sh $<TARGET_FILE:ttb>
+    ${CMAKE_CURRENT_BINARY_DIR}/integrity_full_disk)
