@@ -35,20 +35,29 @@ int ttb_atomic_commit(ttb_atomic *a, ttb_error *err);
 void ttb_atomic_abort(ttb_atomic *a);
 
 /* A set of result files replaced together (a run's CSV, summary and plot):
-   each is written in a private folder in out_dir, and commit moves them all
-   into place at the end, so an interrupted run leaves the old set or the new
-   one, not a mix. */
+   each is written in a private folder in out_dir (.ttb.<pid>.XXXXXX, locked
+   by its run while it lives: a lock file under fcntl's write lock), and
+   commit moves them all into place at the end, with signals held, after
+   writing a journal of its renames into the folder; so an interrupted run
+   leaves the old set or the new one, not a mix. A run killed outright
+   (kill -9, a crash) leaves its folder; the next set opened in out_dir finds
+   it unlocked, replays its journal when it was committing (the whole new set
+   is then in place) and removes it. ttb_fileset.c. */
 #define TTB_FILESET_MAX 16
 typedef struct ttb_fileset {
   char out[4096], dir[4096];
   int n;
   char name[TTB_FILESET_MAX][256];
+  int lock; /* the private folder's lock file, -1 when it has none */
 } ttb_fileset;
 
-/* Creates out_dir (mkdir -p) and the private folder in it. */
+/* Creates out_dir (mkdir -p), recovers the folders dead runs left in it
+   (above), and creates the private folder. */
 int ttb_fileset_open(ttb_fileset *fs, const char *out_dir, ttb_error *err);
-/* Where member `name` is to be written (in the private folder), into path;
-   -1 when the set is full or the path too long. */
+/* Where member `name` is to be written (in the private folder), into path
+   (a name asked for again is the same member); -1 when the set is full, the
+   path too long, or name is not a plain file name (a '/', "..", or one of
+   the folder's own: .lock, .commit). */
 int ttb_fileset_path(ttb_fileset *fs, const char *name, char *path, size_t size);
 /* Moves every member written into out_dir; the names in stale (NULL-ended)
    that were not written are removed from out_dir, as they belong to an older
