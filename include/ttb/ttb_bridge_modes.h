@@ -48,6 +48,11 @@ int ttb_instance_attach_modes(ttb_instance *in, const char *bridge, const char *
 /* One "NAME=MODES.csv,SHAPES.csv" (as --modes takes it). */
 int ttb_instance_modes_assign(ttb_instance *in, const char *assignment, ttb_error *err);
 
+/* Whether parameter `param` is one that the mode files of bridge `bridge`
+   provide: <bridge>_f<j>, <bridge>_m<j> or <bridge>_zeta<j>, j >= 1 (also a
+   mode the files do not list: its shape is then zero). */
+int ttb_bridge_modes_param(const char *bridge, const char *param);
+
 /* A bridge's modes, for ttb_bridge_modes_write: n modes with f, m, zeta,
    the shape of mode j along line l at x by shape(ctx, l, j, x). */
 typedef struct ttb_bridge_modal_data {
@@ -62,8 +67,10 @@ typedef struct ttb_bridge_modal_data {
 /* Writes the two files ttb_instance_attach_modes reads, each atomically
    (ttb_fs.h): modes_path with the comment line `comment` (NULL: none) and
    shapes_path sampled at x[0..nx) (increasing); 17 significant digits.
-   TTB_EINVAL, nothing written, for a mode the reader would refuse (a
-   frequency outside 1e-3 to 1e5 Hz, a modal mass outside 1e-3 to 1e12 kg). */
+   TTB_EINVAL, writing nothing, for data ttb_instance_attach_modes would
+   refuse or misread: a frequency outside 1e-3 to 1e5 Hz, a modal mass
+   outside 1e-3 to 1e12 kg, a damping ratio outside [0, 1), a shape value
+   that is not finite, a line named twice. */
 int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
                            const ttb_bridge_modal_data *d, const double *x, long nx,
                            const char *comment, ttb_error *err);

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "ttb_bridge_modes.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -199,7 +200,7 @@ static int read_shapes(ttb_instance *in, const bridge *b, const char *path, int 
       snprintf(what, sizeof what, "the shape of mode %d along line %.*s", j, (int)b->line_len[l],
                b->line[l]);
       if ((rc = ttb_profile_from_table(&t, c, what, "1", &d, err))) goto done;
-      rc = ttb_instance_attach_samples(in, input, &d.s, err);
+      rc = ttb_instance_attach_shape(in, input, &d.s, err);
       ttb_profile_data_free(&d);
       if (rc) goto done;
     }
@@ -230,17 +231,49 @@ int ttb_instance_modes_assign(ttb_instance *in, const char *assignment, ttb_erro
   return ttb_instance_attach_modes(in, name, modes, comma + 1, err);
 }
 
-/* The modes file's reader takes every mode of d (col_lo, col_hi): else
-   TTB_EINVAL naming the first that it would refuse. */
-static int check_writable(const ttb_bridge_modal_data *d, ttb_error *err) {
-  int j;
-  for (j = 0; j < d->n; j++)
+int ttb_bridge_modes_param(const char *bridge, const char *param) {
+  size_t n = strlen(bridge);
+  int i;
+  if (strncmp(param, bridge, n) != 0 || param[n] != '_') return 0;
+  param += n + 1;
+  for (i = 1; i < 4; i++) {
+    size_t len = strlen(col_name[i]);
+    const char *j = param + len;
+    if (strncmp(param, col_name[i], len) == 0 && *j >= '1' && *j <= '9' &&
+        j[strspn(j, "0123456789")] == '\0')
+      return 1;
+  }
+  return 0;
+}
+
+/* TTB_EINVAL naming the first value of d that read_modes would refuse (a
+   frequency or mass outside what a modes file holds: col_lo, col_hi; a
+   damping ratio outside [0, 1)), or a shape value that is not finite, or a
+   line twice. */
+static int writable(const ttb_bridge_modal_data *d, const double *x, long nx, ttb_error *err) {
+  long i;
+  int j, l;
+  for (j = 0; j < d->n; j++) {
     if (!(d->f[j] >= col_lo[1] && d->f[j] <= col_hi[1] && d->m[j] >= col_lo[2] &&
           d->m[j] <= col_hi[2]))
       return ttb_fail(err, TTB_EINVAL, "mode %d: f = %g Hz, m = %g kg is beyond what a modes "
                       "file holds (f %g to %g Hz, m %g to %g kg): fewer modes, or a stiffer or "
-                      "lighter bridge", j + 1, d->f[j], d->m[j], col_lo[1], col_hi[1],
+                      "lighter bridge; not written", j + 1, d->f[j], d->m[j], col_lo[1], col_hi[1],
                       col_lo[2], col_hi[2]);
+    if (!(d->zeta[j] >= 0 && d->zeta[j] < 1))
+      return ttb_fail(err, TTB_EINVAL, "mode %d: %s %g does not lie in [0, 1): not written", j + 1,
+                      col_what[3], d->zeta[j]);
+  }
+  for (l = 0; l < d->nlines; l++)
+    for (j = 0; j < l; j++)
+      if (strcmp(d->lines[j], d->lines[l]) == 0)
+        return ttb_fail(err, TTB_EINVAL, "line %s is given twice", d->lines[l]);
+  for (l = 0; l < d->nlines; l++)
+    for (j = 0; j < d->n; j++)
+      for (i = 0; i < nx; i++)
+        if (!isfinite(d->shape(d->ctx, l, j, x[i])))
+          return ttb_fail(err, TTB_EINVAL, "the shape of mode %d along line %s at x = %g m is not "
+                          "a finite number: not written", j + 1, d->lines[l], x[i]);
   return 0;
 }
 
@@ -250,7 +283,7 @@ int ttb_bridge_modes_write(const char *modes_path, const char *shapes_path,
   ttb_atomic a;
   long i;
   int j, l, rc;
-  if ((rc = check_writable(d, err)) || (rc = ttb_atomic_open(&a, modes_path, err))) return rc;
+  if ((rc = writable(d, x, nx, err)) || (rc = ttb_atomic_open(&a, modes_path, err))) return rc;
   if (comment) fprintf(a.fp, "# %s\n", comment);
   fputs("mode, f [Hz], m [kg], zeta [1]\n", a.fp);
   for (j = 0; j < d->n; j++)

@@ -1,21 +1,11 @@
 /* ttb_params.c: parameter defaults and overrides. */
 #include "ttb_params.h"
 
-#include <errno.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ttb_names.h"
-
-int ttb_parse_number(const char *s, double *v) {
-  char *end;
-  errno = 0;
-  *v = strtod(s, &end);
-  if (end == s || *end != '\0' || !isfinite(*v)) return -1;
-  if (errno == ERANGE && *v == 0.0) return -1; /* a nonzero number underflowed */
-  return 0;
-}
+#include "ttb_number.h"
 
 void ttb_params_defaults(const ttb_model *m, double *p) {
   if (m->np > 0) memcpy(p, m->param_defaults, sizeof(double) * (size_t)m->np);
@@ -56,7 +46,7 @@ int ttb_params_set(const ttb_model *m, double *p, const char *assignment, ttb_er
   i = ttb_param_index(m, name);
   if (i < 0) return ttb_unknown_param(err, m, name);
   value = eq + 1;
-  if (ttb_parse_number(value, &v))
+  if (ttb_number(value, &v))
     return ttb_fail(err, TTB_EPARAM, "parameter %s: value '%.60s' is not a finite number", name,
                     value);
   p[i] = v;

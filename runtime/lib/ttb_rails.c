@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "ttb_names.h"
-#include "ttb_params.h"
+#include "ttb_number.h"
 
 #define SPEC_MAX 4096   /* longest SPEC */
 #define GRID_SLACK 1e-6 /* of a step: a reach found to 1e-9 m on a grid point is on it */
@@ -50,10 +50,10 @@ static int names(ttb_rails *r, const char *s) {
 static int band(const char *s, double *lo, double *hi) {
   char *end;
   errno = 0;
-  *lo = strtod(s, &end);
+  *lo = ttb_strtod(s, &end);
   if (end == s || *end != ':' || errno) return -1;
   s = end + 1;
-  *hi = strtod(s, &end);
+  *hi = ttb_strtod(s, &end);
   return end == s || *end != '\0' || errno ? -1 : 0;
 }
 
@@ -89,6 +89,9 @@ int ttb_rails_option(ttb_rails *r, const char *key, const char *value, const cha
     if (names(r, value))
       return ttb_fail(err, TTB_EINVAL, "%s takes one or two identifiers, R[,L], got '%.100s'",
                       shown, value);
+    if (r->nrails == 2 && strcmp(r->names[0], r->names[1]) == 0)
+      return ttb_fail(err, TTB_EINVAL, "%s %.100s: both rails are called %s: give two names, or "
+                      "one for one rail", shown, value, r->names[0]);
     return 0;
   }
   if (strcmp(key, "amplitude") == 0) num = &r->g.spectrum.A;
@@ -99,7 +102,7 @@ int ttb_rails_option(ttb_rails *r, const char *key, const char *value, const cha
   else
     return ttb_fail(err, TTB_EINVAL, "unknown option %s (spectrum, amplitude, band, from, length, "
                     "dx, seed, correlation, names)", shown);
-  if (ttb_parse_number(value, num))
+  if (ttb_number(value, num))
     return ttb_fail(err, TTB_EINVAL, "%s expects a number, got '%.100s'", shown, value);
   return 0;
 }

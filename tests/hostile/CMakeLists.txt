@@ -64,3 +64,8 @@ set_tests_properties(hostile_text_property PROPERTIES ENVIRONMENT
 add_test(NAME hostile_names
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/names.sh $<TARGET_FILE:ttb> ${CMAKE_SOURCE_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/names)
+
+# A plot cut short by a full disk keeps the previous set (integrity_full_disk.sh).
+add_test(NAME hostile_integrity_full_disk
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/integrity_full_disk.sh $<TARGET_FILE:ttb>
+    ${CMAKE_CURRENT_BINARY_DIR}/integrity_full_disk)

@@ -3,25 +3,27 @@
 
 #include "test_models.h"
 #include "test_util.h"
+#include "ttb_number.h"
 #include "ttb_params.h"
 
-/* ttb_parse_number: subnormals are numbers, underflow to 0 and overflow not. */
+/* ttb_number: subnormals are numbers, underflow to 0 and overflow not. */
 static void parse_numbers(void) {
   double v = -1;
-  CHECK_INT(ttb_parse_number("1e-308", &v), 0);
+  CHECK_INT(ttb_number("1e-308", &v), 0);
   CHECK(v == 1e-308 && v > 0.0 && v < DBL_MIN); /* a subnormal, exactly the literal */
-  CHECK_INT(ttb_parse_number("4.9406564584124654e-324", &v), 0);
+  CHECK_INT(ttb_number("4.9406564584124654e-324", &v), 0);
   CHECK(v > 0.0 && v / 2 == 0.0); /* the smallest subnormal */
-  CHECK_INT(ttb_parse_number("0e-999", &v), 0);
+  CHECK_INT(ttb_number("0e-999", &v), 0);
   CHECK(v == 0.0);
-  CHECK_INT(ttb_parse_number("-2.5", &v), 0);
+  CHECK_INT(ttb_number("-2.5", &v), 0);
   CHECK(v == -2.5);
-  CHECK_INT(ttb_parse_number("1e-400", &v), -1); /* underflows to zero */
-  CHECK_INT(ttb_parse_number("1e400", &v), -1);
-  CHECK_INT(ttb_parse_number("inf", &v), -1);
-  CHECK_INT(ttb_parse_number("nan", &v), -1);
-  CHECK_INT(ttb_parse_number("1x", &v), -1);
-  CHECK_INT(ttb_parse_number("", &v), -1);
+  CHECK_INT(ttb_number("1e-400", &v), -1); /* underflows to zero */
+  CHECK_INT(ttb_number("1e400", &v), -1);
+  CHECK_INT(ttb_number("inf", &v), -1);
+  CHECK_INT(ttb_number("nan", &v), -1);
+  CHECK_INT(ttb_number("1x", &v), -1);
+  CHECK_INT(ttb_number("", &v), -1);
+  CHECK_INT(ttb_number("0x10", &v), -1); /* decimal only: strtod reads 16 */
 }
 
 int main(void) {
