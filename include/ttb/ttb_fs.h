@@ -65,8 +65,17 @@ void ttb_cleanup_run(void);
 
 /* Whether path (e.g. a data file named by a user) can be read as an input
    of at most max_bytes: a regular file (not a directory, device or pipe), or
-   TTB_EIO naming it as `what`. */
+   TTB_EIO naming it as `what`. The file is opened without blocking and
+   checked on its descriptor, so a FIFO in its place does not hang. */
 int ttb_input_file(const char *path, long max_bytes, const char *what, ttb_error *err);
+
+/* The whole of the regular file path (checked as ttb_input_file does, on the
+   descriptor it reads), NUL-terminated, its length in *len (when len is not
+   NULL), to be freed; NULL with err naming path as `what`. Every description
+   file a user may be handed (model, block, fit, bridge, overrides) is read
+   through it. */
+char *ttb_read_regular(const char *path, long max_bytes, const char *what, size_t *len,
+                       ttb_error *err);
 
 /* The whole text of path (a file or a pipe, "-" standard input) up to
    max_bytes, NUL-terminated, to be freed; NULL with err naming path as

@@ -138,15 +138,66 @@ int ttb_mkdirs(const char *path, ttb_error *err) {
   return rc;
 }
 
+/* Opens path for reading without blocking (a FIFO neither blocks nor is read)
+   and checks it is a regular file of at most max_bytes: the descriptor, or
+   -1 with err set naming path as `what`. */
+static int open_regular(const char *path, long max_bytes, const char *what, struct stat *st,
+                        ttb_error *err) {
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    ttb_fail(err, TTB_EIO, "cannot read %s %s: %s", what, path, strerror(errno));
+    return -1;
+  }
+  if (fstat(fd, st) != 0 || !S_ISREG(st->st_mode)) {
+    ttb_fail(err, TTB_EIO, "%s %s is not a regular file", what, path);
+    close(fd);
+    return -1;
+  }
+  if (st->st_size > max_bytes) {
+    ttb_fail(err, TTB_EIO, "%s %s is larger than %ld MiB", what, path, max_bytes >> 20);
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+
 int ttb_input_file(const char *path, long max_bytes, const char *what, ttb_error *err) {
   struct stat st;
-  if (stat(path, &st) != 0)
-    return ttb_fail(err, TTB_EIO, "cannot read %s %s: %s", what, path, strerror(errno));
-  if (!S_ISREG(st.st_mode))
-    return ttb_fail(err, TTB_EIO, "%s %s is not a regular file", what, path);
-  if (st.st_size > max_bytes)
-    return ttb_fail(err, TTB_EIO, "%s %s is larger than %ld MiB", what, path, max_bytes >> 20);
+  int fd = open_regular(path, max_bytes, what, &st, err);
+  if (fd < 0) return TTB_EIO;
+  close(fd);
   return 0;
+}
+
+char *ttb_read_regular(const char *path, long max_bytes, const char *what, size_t *len,
+                       ttb_error *err) {
+  struct stat st;
+  int fd = open_regular(path, max_bytes, what, &st, err);
+  size_t got = 0, size;
+  char *text;
+  if (fd < 0) return NULL;
+  size = (size_t)st.st_size;
+  if (!(text = malloc(size + 1))) {
+    close(fd);
+    ttb_fail(err, TTB_ENOMEM, "cannot read %s %s: out of memory", what, path);
+    return NULL;
+  }
+  while (got < size) { /* a file that shrinks meanwhile ends early; one that grows is cut */
+    ssize_t n = read(fd, text + got, size - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      ttb_fail(err, TTB_EIO, "cannot read %s %s: %s", what, path, strerror(errno));
+      close(fd);
+      free(text);
+      return NULL;
+    }
+    if (n == 0) break;
+    got += (size_t)n;
+  }
+  close(fd);
+  text[got] = '\0';
+  if (len) *len = got;
+  return text;
 }
 
 char *ttb_read_text(const char *path, long max_bytes, const char *what, ttb_error *err) {
