@@ -131,6 +131,7 @@ static int bridge_protected(lua_State *L) {
 }
 
 int ttb_bridge_load(const char *path, ttb_bridge *b, ttb_error *err) {
+  ttb_sandbox_limits limits = ttb_sandbox_reading_limits();
   lua_State *L;
   int rc;
   memset(b, 0, sizeof *b);
@@ -138,7 +139,7 @@ int ttb_bridge_load(const char *path, ttb_bridge *b, ttb_error *err) {
   if (strlen(path) >= sizeof b->file)
     return ttb_fail(err, TTB_EINVAL, "bridge file path too long");
   snprintf(b->file, sizeof b->file, "%s", path);
-  if (!(L = ttb_sandbox_open(NULL))) return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+  if (!(L = ttb_sandbox_open(&limits))) return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
   lua_pushcfunction(L, bridge_protected);
   lua_pushlightuserdata(L, b);
   rc = lua_pcall(L, 1, 0, 0);
@@ -204,11 +205,12 @@ static int hslm_protected(lua_State *L) {
 
 int ttb_hslm_load(const char *libdir, ttb_hslm_train *trains, ttb_error *err) {
   char path[4096];
+  ttb_sandbox_limits limits = ttb_sandbox_reading_limits();
   lua_State *L;
   int rc;
   snprintf(path, sizeof path, "%s/ttb/hslm.lua", libdir);
   if ((rc = ttb_input_file(path, MAX_FILE_BYTES, "HSLM table", err))) return rc;
-  if (!(L = ttb_sandbox_open(NULL))) return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
+  if (!(L = ttb_sandbox_open(&limits))) return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
   lua_pushcfunction(L, hslm_protected);
   lua_pushlightuserdata(L, path);
   lua_pushlightuserdata(L, trains);

@@ -12,6 +12,7 @@
 #include "ttb_commands.h"
 #include "ttb_fs.h"
 #include "ttb_paths.h"
+#include "ttb_sandbox.h"
 #include "ttb_sperling.h"
 
 static const char usage[] =
@@ -38,7 +39,8 @@ static const char usage[] =
     "                     acceleration limit)\n"
     "  --out DIR          output directory (default out/)\n"
     "  --threads N        worker threads (default: every core)\n"
-    "  --resume           keep the crossings of an interrupted check of the same bridge\n";
+    "  --resume           keep the crossings of an interrupted check of the same bridge\n"
+    TTB_SANDBOX_HELP;
 
 #define EXIT_FAILS 3
 

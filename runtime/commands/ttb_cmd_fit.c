@@ -9,6 +9,7 @@
 #include "ttb_fit_eval.h"
 #include "ttb_fit_report.h"
 #include "ttb_registry.h"
+#include "ttb_sandbox.h"
 #include "ttb_shipped.h"
 
 static const char usage[] =
@@ -17,7 +18,8 @@ static const char usage[] =
     "  DIR/<fit>_fit.txt (name=value, for `ttb run MODEL $(sed 's/^/--set /' FILE | grep -v '#')`),\n"
     "  DIR/<fit>_residuals.csv and DIR/<fit>_fit.png (default DIR: out)\n"
     "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
-    "                    at the start values, then stop\n";
+    "                    at the start values, then stop\n"
+    TTB_SANDBOX_HELP;
 
 /* The fit file's name without directory and .lua. */
 static void base_name(const char *path, char *buf, size_t size) {

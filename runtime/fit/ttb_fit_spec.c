@@ -480,7 +480,8 @@ static int load_protected(lua_State *L) {
 }
 
 int ttb_fit_spec_load(const char *path, ttb_fit_spec *s, ttb_error *err) {
-  lua_State *L = ttb_sandbox_open(NULL);
+  ttb_sandbox_limits limits = ttb_sandbox_reading_limits();
+  lua_State *L = ttb_sandbox_open(&limits);
   int rc;
   ttb_fit_spec_init(s);
   if (!L || !(s->file = strdup(path))) {
