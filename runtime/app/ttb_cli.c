@@ -112,7 +112,7 @@ int ttb_setlist_add(ttb_setlist *l, const char *item) {
 int ttb_setlist_read(ttb_setlist *l, const char *path) {
   ttb_error err;
   char **files = realloc(l->files, sizeof *files * (size_t)(l->nfiles + 1));
-  char *text = files ? ttb_read_text(path, 1L << 20, "the overrides file", &err) : NULL, *line;
+  char *text = files ? ttb_read_regular(path, 1L << 20, "the overrides file", NULL, &err) : NULL, *line;
   int lineno = 0;
   if (files) l->files = files;
   if (!text) {
