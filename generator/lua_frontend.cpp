@@ -7,19 +7,20 @@
 #include "lua_frontend.h"
 
 #include <lua.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "errors.h"
 #include "functions.h"
+#include "ttb_fs.h"
 #include "ttb_sandbox.h"
 
 namespace ttb {
@@ -153,6 +154,30 @@ ex to_ex(lua_State *L, int i, const char *what) {
   }
   if (ex *e = test_ex(L, i)) return *e;
   fail(L, std::string(what) + " must be an expression or a number, not a " + luaL_typename(L, i));
+}
+
+// An expression written out larger than GROWTH_TREE nodes, and more than
+// GROWTH_RATIO times its graph, is refused: a subexpression used several
+// times within itself (e = sin(e) * cos(e) + e, 25 times: 75 nodes, 3^25
+// written out) would make GiNaC's differentiation and evaluation, which walk
+// trees, run for ever. The shipped models, examples and tests stay below
+// 27 300 nodes written out and 10.5 times their graph.
+const double GROWTH_TREE = 50000, GROWTH_RATIO = 100;
+
+// Argument i as an expression that reaches the model (an energy, a force, an
+// output, an argument of dot ...), checked for exponential growth.
+ex model_ex(lua_State *L, int i, const char *what) {
+  ex e = to_ex(L, i, what);
+  ExpressionSize size = expression_size(e);
+  if (size.tree > GROWTH_TREE && size.tree > GROWTH_RATIO * double(size.graph)) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "%s grows exponentially: written out it has %.3g terms from %zu distinct ones (a "
+                  "subexpression used within itself, e = f(e) + e, repeated); nest it fewer times",
+                  what, size.tree, size.graph);
+    fail(L, msg);
+  }
+  return e;
 }
 
 // Symbol sets of the model, to classify what an expression depends on.
@@ -396,7 +421,7 @@ int l_coord(lua_State *L) {
 
 int l_dot(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "dot's argument");
+  ex e = model_ex(L, 1, "dot's argument");
   if (depends(f.model, e).qdd) fail(L, "dot: the argument already holds accelerations");
   push_ex(L, total_derivative(f.model, e));
   return 1;
@@ -404,7 +429,7 @@ int l_dot(lua_State *L) {
 
 int l_ddot(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "ddot's argument");
+  ex e = model_ex(L, 1, "ddot's argument");
   if (depends(f.model, e).qd || depends(f.model, e).qdd)
     fail(L, "ddot: the argument must be a position expression (no velocities)");
   push_ex(L, total_derivative(f.model, total_derivative(f.model, e)));
@@ -417,7 +442,7 @@ void contributed(lua_State *L, const std::string &what, const ex &e) {
 
 int l_kinetic(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "kinetic energy");
+  ex e = model_ex(L, 1, "kinetic energy");
   Dependence d = depends(f.model, e);
   if (d.qdd) fail(L, "kinetic energy must not hold accelerations");
   if (!at_most_degree_in_velocities(f.model, e, 2))
@@ -429,7 +454,7 @@ int l_kinetic(lua_State *L) {
 
 int l_potential(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "potential energy");
+  ex e = model_ex(L, 1, "potential energy");
   Dependence d = depends(f.model, e);
   if (d.qd || d.qdd) fail(L, "potential energy must not depend on velocities or accelerations");
   f.model.V.push_back(e);
@@ -439,7 +464,7 @@ int l_potential(lua_State *L) {
 
 int l_dissipation(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "dissipation function");
+  ex e = model_ex(L, 1, "dissipation function");
   if (depends(f.model, e).qdd) fail(L, "dissipation function must not hold accelerations");
   if (!at_most_degree_in_velocities(f.model, e, 2))
     fail(L, "Rayleigh dissipation is of degree higher than two in the velocities");
@@ -452,8 +477,8 @@ int l_dissipation(lua_State *L) {
 // its generalised forces are F de/dq.
 int l_load(lua_State *L) {
   Frontend &f = frontend(L);
-  ex F = to_ex(L, 1, "force");
-  ex e = to_ex(L, 2, "displacement");
+  ex F = model_ex(L, 1, "force");
+  ex e = model_ex(L, 2, "displacement");
   if (depends(f.model, F).qdd) fail(L, "load: the force must not hold accelerations");
   Dependence de = depends(f.model, e);
   if (de.qd || de.qdd) fail(L, "load: the displacement must be a position expression");
@@ -474,7 +499,7 @@ int coord_index(lua_State *L, int i) {
 int l_force(lua_State *L) {
   Frontend &f = frontend(L);
   int k = coord_index(L, 1);
-  ex F = to_ex(L, 2, "force");
+  ex F = model_ex(L, 2, "force");
   if (depends(f.model, F).qdd) fail(L, "force must not hold accelerations");
   f.model.Q[k] += F;
   contributed(L, "force on " + f.model.coords[k].name, F);
@@ -490,7 +515,7 @@ int l_output(lua_State *L) {
   if (f.outputs.count(name)) fail(L, "output '" + name + "' is declared twice");
   Output o;
   o.name = name;
-  o.value = to_ex(L, 2, "output");
+  o.value = model_ex(L, 2, "output");
   o.unit = text_arg(L, 3, "output '" + name + "': the unit");
   o.where = place(L);
   if (lua_istable(L, 4)) {
@@ -518,7 +543,7 @@ int l_report(lua_State *L) {
     if (r.name == name) fail(L, "report '" + name + "' is declared twice, first at " + r.where);
   Report r;
   r.name = name;
-  r.value = to_ex(L, 2, "report");
+  r.value = model_ex(L, 2, "report");
   if (depends(f.model, r.value).any_state()) fail(L, "report '" + name + "' must depend on parameters only");
   r.unit = text_arg(L, 3, "report '" + name + "': the unit");
   r.where = place(L);
@@ -560,7 +585,7 @@ int l_input(lua_State *L) {
 
 int l_duration(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "duration");
+  ex e = model_ex(L, 1, "duration");
   if (depends(f.model, e).any_state()) fail(L, "duration must depend on parameters only");
   f.model.duration = e;
   contributed(L, "duration", e);
@@ -573,7 +598,7 @@ int l_is_parameter(lua_State *L) {
   if (lua_type(L, 1) == LUA_TNUMBER) {
     lua_pushboolean(L, 1);
   } else {
-    lua_pushboolean(L, !depends(f.model, to_ex(L, 1, "argument")).any_state());
+    lua_pushboolean(L, !depends(f.model, model_ex(L, 1, "argument")).any_state());
   }
   return 1;
 }
@@ -586,7 +611,7 @@ int l_value(lua_State *L) {
     lua_pushvalue(L, 1);
     return 1;
   }
-  ex e = to_ex(L, 1, "argument");
+  ex e = model_ex(L, 1, "argument");
   if (depends(f.model, e).any_state()) {
     lua_pushnil(L);
     return 1;
@@ -603,7 +628,7 @@ int l_value(lua_State *L) {
 // Names of parameters in e, for messages.
 int l_parameters_in(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "argument");
+  ex e = model_ex(L, 1, "argument");
   lua_newtable(L);
   int n = 0;
   for (const Param &p : f.model.params)
@@ -625,6 +650,7 @@ int l_fail(lua_State *L) { fail(L, luaL_checkstring(L, 1)); }
 int run_sandboxed(lua_State *L, const std::string &path, int nresults) {
   lua_getfield(L, LUA_REGISTRYINDEX, "ttb.env");
   int status = ttb_sandbox_load(L, path.c_str(), -1);
+  if (status == LUA_ERRFILE) throw ModelError(place(L) + ": " + lua_tostring(L, -1));  // e.g. a FIFO
   if (status == LUA_OK) {
     lua_remove(L, -2);
     status = lua_pcall(L, 0, nresults, 0);
@@ -652,8 +678,8 @@ std::string block_file(const Frontend &f, const std::string &name) {
   std::vector<std::string> dirs;
   if (name.rfind("ttb.", 0) == 0) dirs.push_back(f.libdir);
   else dirs = f.search;
-  for (const std::string &d : dirs)
-    if (std::ifstream(d + "/" + rel + ".lua")) return d + "/" + rel + ".lua";
+  for (const std::string &d : dirs)  // not opened here: ttb_sandbox_load refuses a FIFO
+    if (access((d + "/" + rel + ".lua").c_str(), R_OK) == 0) return d + "/" + rel + ".lua";
   return "";
 }
 
@@ -781,7 +807,9 @@ lua_State *loading = nullptr;  // the state of the model being loaded, for loadi
 const char *loading_line() { return loading ? ttb_sandbox_last_line(loading) : ""; }
 
 Model load_model(const std::string &path, const std::string &libdir) {
-  if (!std::ifstream(path)) throw Error(path + ": cannot open the model file");
+  ttb_error err;
+  if (ttb_input_file(path.c_str(), TTB_SANDBOX_FILE_MAX, "model file", &err) != 0)
+    throw Error(path + ": cannot open the model file (" + err.msg + ")");
   Frontend f;
   f.model.symbols.add(f.model.t, SymKind::Time, 0);
   f.model.source = path;

@@ -1,6 +1,7 @@
 #include "symbols.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace ttb {
@@ -47,6 +48,38 @@ bool SymbolTable::holds(const ex &e, std::initializer_list<SymKind> kinds) const
   for (const SymRef &r : in(e))
     if (std::find(kinds.begin(), kinds.end(), r.kind) != kinds.end()) return true;
   return false;
+}
+
+ExpressionSize expression_size(const ex &e) {
+  // Post-order over the graph; as in SymbolTable::in, every node walked is
+  // kept alive, as op() makes some afresh and their addresses mark them.
+  struct Frame {
+    ex x;
+    size_t next;
+    double tree;
+  };
+  std::unordered_map<const basic *, double> tree;
+  exvector kept;
+  std::vector<Frame> stack{{e, 0, 1}};
+  double root = 0;
+  while (!stack.empty()) {
+    Frame &f = stack.back();
+    if (f.next < f.x.nops()) {
+      ex child = f.x.op(f.next++);
+      auto it = tree.find(&ex_to<basic>(child));
+      if (it != tree.end()) f.tree += it->second;
+      else stack.push_back({child, 0, 1});  // f is not used after this
+      continue;
+    }
+    ex x = f.x;
+    double t = f.tree;
+    stack.pop_back();
+    tree[&ex_to<basic>(x)] = t;
+    kept.push_back(x);
+    if (stack.empty()) root = t;
+    else stack.back().tree += t;
+  }
+  return {root, tree.size()};
 }
 
 exvector terms_of(const ex &e) {

@@ -38,6 +38,17 @@ class SymbolTable {
   std::map<GiNaC::ex, SymRef, GiNaC::ex_is_less> table_;
 };
 
+// The size of an expression: its nodes written out as a tree (a shared
+// subexpression counted at every use, as GiNaC's differentiation, substitution
+// and evaluation walk it) and its distinct nodes (the graph), in one walk of
+// the graph. A subexpression reused within itself (e = f(e) + e, repeated)
+// makes the tree exponentially larger than the graph.
+struct ExpressionSize {
+  double tree;   // may exceed any integer type
+  size_t graph;
+};
+ExpressionSize expression_size(const GiNaC::ex &e);
+
 // The terms of a sum (e itself when it is not one, none when it is zero).
 GiNaC::exvector terms_of(const GiNaC::ex &e);
 
