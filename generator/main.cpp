@@ -13,9 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "blame.h"
 #include "emit.h"
@@ -38,12 +36,15 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// A source or generated file, which must be a regular one (a FIFO would hang).
 std::string read_file(const std::string &path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ttb::Error(path + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  ttb_error err;
+  size_t len;
+  char *text = ttb_read_regular(path.c_str(), 1L << 30, "file", &len, &err);
+  if (!text) throw ttb::Error(err.msg);
+  std::string s(text, len);
+  std::free(text);
+  return s;
 }
 
 std::string hex(uint64_t h) {
@@ -206,8 +207,11 @@ int usage(std::ostream &out, int status) {
          "  --lib LIBDIR   building-block library (holds ttb/*.lua), default $TTB_LIB or\n"
          "                 " << path_of(ttb_library_path) << "\n"
          "  --include DIR  folder of ttb_model.h, default " << path_of(ttb_include_path) << "\n"
-         "  --max-seconds S  stop after S s of CPU time (default $TTB_GEN_MAX_SECONDS or 600)\n"
-         "  --max-memory M   stop beyond M MiB of memory (default $TTB_GEN_MAX_MEMORY or 16384)\n";
+         "  --max-seconds S  stop after S s of CPU time (default $TTB_GEN_MAX_SECONDS or 120)\n"
+         "  --max-memory M   stop beyond M MiB of memory (default $TTB_GEN_MAX_MEMORY or 4096)\n"
+         "The model file and its blocks are untrusted: they run in a Lua sandbox with an\n"
+         "instruction budget and a 1 GiB heap, must be regular files, and an expression\n"
+         "that grows exponentially written out (a subexpression nested in itself) is refused.\n";
   return status;
 }
 
@@ -217,8 +221,8 @@ int main(int argc, char **argv) {
   std::string model_path, out_dir, check_dir, deps_file, libdir = path_of(ttb_library_path),
                                                include_dir = path_of(ttb_include_path);
   bool keep_so = false;
-  double max_seconds = env_number("TTB_GEN_MAX_SECONDS", 600);
-  double max_memory = env_number("TTB_GEN_MAX_MEMORY", 16384);
+  double max_seconds = env_number("TTB_GEN_MAX_SECONDS", 120);
+  double max_memory = env_number("TTB_GEN_MAX_MEMORY", 4096);
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
