@@ -234,6 +234,7 @@ static void spend(lua_State *L, double cost, const char *name) {
   budget *b = budget_of(L);
   char msg[300];
   if (b->left <= 0) raise_at_caller(L, "the file ran out of its instruction budget (an endless loop?)");
+  if (cost < 0) cost = 0; /* e.g. a __len below zero: the function refuses or does nothing */
   if (!(cost < (double)b->left)) {
     b->left = 0;
     snprintf(msg, sizeof msg, "%s would take up to %.3g steps, beyond what is left of the file's "
@@ -347,7 +348,7 @@ static int charged(lua_State *L) {
       a = number_arg(L, 2, 0);
       z = a * ((lua_type(L, 1) == LUA_TSTRING ? (double)lua_rawlen(L, 1) : 0) +
                (lua_type(L, 3) == LUA_TSTRING ? (double)lua_rawlen(L, 3) : 0));
-      cost += z > INT_MAX ? 0 : z + (a > 0 ? a : 0);
+      if (a > 0) cost += z > INT_MAX ? 0 : z + a;
       break;
     case CHARGE_FIND:
     case CHARGE_GMATCH:
