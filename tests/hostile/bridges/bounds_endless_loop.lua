@@ -1,0 +1,2 @@
+-- a bridge file that never ends
+while true do end

@@ -1,0 +1,2 @@
+-- a bridge file with a backtracking pattern
+local s = ("a"):rep(200):find("(.-)(.-)(.-)(.-)(.-)b")

@@ -1,0 +1,2 @@
+model "two_mass_chain"
+string.find(string.rep("a", 200), "(.-)(.-)(.-)(.-)(.-)b")

@@ -1,0 +1,4 @@
+local p = params { m = { 1, "kg" } }
+local x = coord("x", "m")
+kinetic(p.m * dot(x)^2 / 2)
+for i = 1, 1e9 do local s = string.rep("x", -1e18) end

@@ -1,0 +1,1 @@
+local blk = require "blk.fifo"

@@ -1,0 +1,5 @@
+local p = params { m = { 1, "kg" } }
+local x = coord("x", "m")
+kinetic(p.m * dot(x)^2 / 2)
+local s = string.rep("x", 1 << 26)
+for i = 1, 1e9 do local u = s:upper() end
