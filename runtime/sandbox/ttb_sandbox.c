@@ -28,8 +28,7 @@ typedef struct budget {
   lua_State *L;    /* the state, once made */
   size_t used, cap;
   long long left;
-  double seconds;  /* the CPU-time limit, 0: none */
-  timer_t timer;   /* its timer, when seconds > 0 */
+  timer_t timer;   /* the CPU-time limit's timer, when there is one */
   char where[256]; /* the line running at the last hook, for a failed allocation */
   char msg[400];
 } budget;
@@ -141,7 +140,6 @@ static void start_timer(budget *b, double seconds) {
   memset(&when, 0, sizeof when);
   when.it_value.tv_sec = (time_t)seconds;
   when.it_value.tv_nsec = (long)((seconds - floor(seconds)) * 1e9);
-  b->seconds = seconds;
   timed = b;
   timer_settime(b->timer, 0, &when, NULL);
 }
@@ -210,6 +208,7 @@ static int env_newindex(lua_State *L) {
 
 enum charge_kind {
   CHARGE_STRINGS, /* the bytes of its string arguments */
+  CHARGE_BYTES,   /* string.byte: one byte, or the string for a range */
   CHARGE_REP,     /* string.rep: its copies (even of an empty string) */
   CHARGE_FIND,    /* string.find, match, gsub: the pattern's worst case */
   CHARGE_GMATCH,  /* string.gmatch: the same over the whole iteration ('^' is no anchor) */
@@ -350,6 +349,9 @@ static int charged(lua_State *L) {
                (lua_type(L, 3) == LUA_TSTRING ? (double)lua_rawlen(L, 3) : 0));
       if (a > 0) cost += z > INT_MAX ? 0 : z + a;
       break;
+    case CHARGE_BYTES:
+      cost = lua_isnoneornil(L, 3) ? 1 : cost;
+      break;
     case CHARGE_FIND:
     case CHARGE_GMATCH:
       if (lua_type(L, 1) != LUA_TSTRING || lua_type(L, 2) != LUA_TSTRING) break;
@@ -414,22 +416,22 @@ static void copy_library(lua_State *L, int lib, int into, const char *name,
 }
 
 /* The charged functions of the safe libraries (the rest run in bounded time:
-   a fixed amount of work, or work a Lua callback pays for). */
+   a fixed amount of work, work a Lua callback pays for, or work in
+   proportion to what they allocate, e.g. string.sub, which is charged). */
 static void charge_libraries(lua_State *L, int safe) {
   static const struct {
     const char *lib, *field, *name;
     int kind;
-  } charged[] = {
+  } list[] = {
       {NULL, "print", "print", CHARGE_STRINGS},
       {NULL, "tonumber", "tonumber", CHARGE_STRINGS},
       {NULL, "unpack", "unpack", CHARGE_RANGE},
       {NULL, "setmetatable", "setmetatable", CHECK_METATABLE},
-      {LUA_STRLIBNAME, "byte", "string.byte", CHARGE_STRINGS},
+      {LUA_STRLIBNAME, "byte", "string.byte", CHARGE_BYTES},
       {LUA_STRLIBNAME, "format", "string.format", CHARGE_STRINGS},
       {LUA_STRLIBNAME, "lower", "string.lower", CHARGE_STRINGS},
       {LUA_STRLIBNAME, "upper", "string.upper", CHARGE_STRINGS},
       {LUA_STRLIBNAME, "reverse", "string.reverse", CHARGE_STRINGS},
-      {LUA_STRLIBNAME, "sub", "string.sub", CHARGE_STRINGS},
       {LUA_STRLIBNAME, "rep", "string.rep", CHARGE_REP},
       {LUA_STRLIBNAME, "find", "string.find", CHARGE_FIND},
       {LUA_STRLIBNAME, "match", "string.match", CHARGE_FIND},
@@ -443,10 +445,10 @@ static void charge_libraries(lua_State *L, int safe) {
       {LUA_TABLIBNAME, "sort", "table.sort", CHARGE_SORT},
   };
   size_t i;
-  for (i = 0; i < sizeof charged / sizeof charged[0]; ++i) {
-    if (charged[i].lib) lua_getfield(L, safe, charged[i].lib);
+  for (i = 0; i < sizeof list / sizeof list[0]; ++i) {
+    if (list[i].lib) lua_getfield(L, safe, list[i].lib);
     else lua_pushvalue(L, safe);
-    wrap(L, -1, charged[i].field, charged[i].name, charged[i].kind);
+    wrap(L, -1, list[i].field, list[i].name, list[i].kind);
     lua_pop(L, 1);
   }
 }
