@@ -13,7 +13,8 @@ static const char usage[] =
     "  at every output time), OUT/MODEL_summary.csv (peaks, their times, RMS) and\n"
     "  OUT/MODEL.png (each curve decimated to the plot's pixel columns, peaks kept)\n"
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
-    "  --set-file FILE    overrides from FILE, one name=value a line (e.g. ttb fit's result)\n"
+    "  --set-file FILE    overrides from FILE (a regular file), one name=value a line\n"
+    "                     (e.g. ttb fit's result)\n"
     TTB_CLI_INPUT_USAGE
     TTB_CLI_MODES_USAGE
     TTB_CLI_INTEGRATE_USAGE

@@ -50,7 +50,8 @@ static const char usage[] =
   "                     other axes, each statistic's mean, standard deviation and 95 %\n"
   "                     quantile over the seeds, OUT/MODEL_montecarlo_<statistic>.png them\n"
   "                     against the first other axis of several values (else a histogram)\n"
-    "  --set-file FILE    overrides from FILE, one name=value a line (e.g. ttb fit's result)\n"
+    "  --set-file FILE    overrides from FILE (a regular file), one name=value a line\n"
+    "                     (e.g. ttb fit's result)\n"
     TTB_CLI_INTEGRATE_USAGE
     "                     (each point's run chooses its own steps with dopri5)\n"
     "  --samples N        statistics sampled at every step and, with dopri5, between steps\n"
