@@ -7,13 +7,13 @@
 #include "lua_frontend.h"
 
 #include <lua.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -23,6 +23,7 @@
 #include "ttb_blocks.h"
 #include "ttb_hash.h"
 #include "ttb_paths.h"
+#include "ttb_fs.h"
 #include "ttb_sandbox.h"
 
 namespace ttb {
@@ -157,6 +158,30 @@ ex to_ex(lua_State *L, int i, const char *what) {
   }
   if (ex *e = test_ex(L, i)) return *e;
   fail(L, std::string(what) + " must be an expression or a number, not a " + luaL_typename(L, i));
+}
+
+// An expression written out larger than GROWTH_TREE nodes, and more than
+// GROWTH_RATIO times its graph, is refused: a subexpression used several
+// times within itself (e = sin(e) * cos(e) + e, 25 times: 75 nodes, 3^25
+// written out) would make GiNaC's differentiation and evaluation, which walk
+// trees, run for ever. The shipped models, examples and tests stay below
+// 27 300 nodes written out and 10.5 times their graph.
+const double GROWTH_TREE = 50000, GROWTH_RATIO = 100;
+
+// Argument i as an expression that reaches the model (an energy, a force, an
+// output, an argument of dot ...), checked for exponential growth.
+ex model_ex(lua_State *L, int i, const char *what) {
+  ex e = to_ex(L, i, what);
+  ExpressionSize size = expression_size(e);
+  if (size.tree > GROWTH_TREE && size.tree > GROWTH_RATIO * double(size.graph)) {
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "%s grows exponentially: written out it has %.3g terms from %zu distinct ones (a "
+                  "subexpression used within itself, e = f(e) + e, repeated); nest it fewer times",
+                  what, size.tree, size.graph);
+    fail(L, msg);
+  }
+  return e;
 }
 
 // Symbol sets of the model, to classify what an expression depends on.
@@ -410,7 +435,7 @@ int l_coord(lua_State *L) {
 
 int l_dot(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "dot's argument");
+  ex e = model_ex(L, 1, "dot's argument");
   if (depends(f.model, e).qdd) fail(L, "dot: the argument already holds accelerations");
   push_ex(L, total_derivative(f.model, e));
   return 1;
@@ -418,7 +443,7 @@ int l_dot(lua_State *L) {
 
 int l_ddot(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "ddot's argument");
+  ex e = model_ex(L, 1, "ddot's argument");
   if (depends(f.model, e).qd || depends(f.model, e).qdd)
     fail(L, "ddot: the argument must be a position expression (no velocities)");
   push_ex(L, total_derivative(f.model, total_derivative(f.model, e)));
@@ -431,7 +456,7 @@ void contributed(lua_State *L, const std::string &what, const ex &e) {
 
 int l_kinetic(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "kinetic energy");
+  ex e = model_ex(L, 1, "kinetic energy");
   Dependence d = depends(f.model, e);
   if (d.qdd) fail(L, "kinetic energy must not hold accelerations");
   if (!at_most_degree_in_velocities(f.model, e, 2))
@@ -443,7 +468,7 @@ int l_kinetic(lua_State *L) {
 
 int l_potential(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "potential energy");
+  ex e = model_ex(L, 1, "potential energy");
   Dependence d = depends(f.model, e);
   if (d.qd || d.qdd) fail(L, "potential energy must not depend on velocities or accelerations");
   f.model.V.push_back(e);
@@ -453,7 +478,7 @@ int l_potential(lua_State *L) {
 
 int l_dissipation(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "dissipation function");
+  ex e = model_ex(L, 1, "dissipation function");
   if (depends(f.model, e).qdd) fail(L, "dissipation function must not hold accelerations");
   if (!at_most_degree_in_velocities(f.model, e, 2))
     fail(L, "Rayleigh dissipation is of degree higher than two in the velocities");
@@ -466,8 +491,8 @@ int l_dissipation(lua_State *L) {
 // its generalised forces are F de/dq.
 int l_load(lua_State *L) {
   Frontend &f = frontend(L);
-  ex F = to_ex(L, 1, "force");
-  ex e = to_ex(L, 2, "displacement");
+  ex F = model_ex(L, 1, "force");
+  ex e = model_ex(L, 2, "displacement");
   if (depends(f.model, F).qdd) fail(L, "load: the force must not hold accelerations");
   Dependence de = depends(f.model, e);
   if (de.qd || de.qdd) fail(L, "load: the displacement must be a position expression");
@@ -488,7 +513,7 @@ int coord_index(lua_State *L, int i) {
 int l_force(lua_State *L) {
   Frontend &f = frontend(L);
   int k = coord_index(L, 1);
-  ex F = to_ex(L, 2, "force");
+  ex F = model_ex(L, 2, "force");
   if (depends(f.model, F).qdd) fail(L, "force must not hold accelerations");
   f.model.Q[k] += F;
   contributed(L, "force on " + f.model.coords[k].name, F);
@@ -520,7 +545,7 @@ int l_output(lua_State *L) {
   if (f.outputs.count(name)) fail(L, "output '" + name + "' is declared twice");
   Output o;
   o.name = name;
-  o.value = to_ex(L, 2, "output");
+  o.value = model_ex(L, 2, "output");
   o.unit = text_arg(L, 3, "output '" + name + "': the unit");
   o.where = place(L);
   if (!lua_isnoneornil(L, 4)) {
@@ -549,7 +574,7 @@ int l_report(lua_State *L) {
     if (r.name == name) fail(L, "report '" + name + "' is declared twice, first at " + r.where);
   Report r;
   r.name = name;
-  r.value = to_ex(L, 2, "report");
+  r.value = model_ex(L, 2, "report");
   if (depends(f.model, r.value).any_state()) fail(L, "report '" + name + "' must depend on parameters only");
   r.unit = text_arg(L, 3, "report '" + name + "': the unit");
   r.where = place(L);
@@ -591,7 +616,7 @@ int l_input(lua_State *L) {
 
 int l_duration(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "duration");
+  ex e = model_ex(L, 1, "duration");
   if (depends(f.model, e).any_state()) fail(L, "duration must depend on parameters only");
   if (f.model.has_duration) fail(L, "duration is declared twice, first at " + f.duration_where);
   f.duration_where = place(L);
@@ -606,7 +631,7 @@ int l_is_parameter(lua_State *L) {
   if (lua_type(L, 1) == LUA_TNUMBER) {
     lua_pushboolean(L, 1);
   } else {
-    lua_pushboolean(L, !depends(f.model, to_ex(L, 1, "argument")).any_state());
+    lua_pushboolean(L, !depends(f.model, model_ex(L, 1, "argument")).any_state());
   }
   return 1;
 }
@@ -619,7 +644,7 @@ int l_value(lua_State *L) {
     lua_pushvalue(L, 1);
     return 1;
   }
-  ex e = to_ex(L, 1, "argument");
+  ex e = model_ex(L, 1, "argument");
   if (depends(f.model, e).any_state()) {
     lua_pushnil(L);
     return 1;
@@ -636,7 +661,7 @@ int l_value(lua_State *L) {
 // Names of parameters in e, for messages.
 int l_parameters_in(lua_State *L) {
   Frontend &f = frontend(L);
-  ex e = to_ex(L, 1, "argument");
+  ex e = model_ex(L, 1, "argument");
   lua_newtable(L);
   int n = 0;
   for (const Param &p : f.model.params)
@@ -658,6 +683,7 @@ int l_fail(lua_State *L) { fail(L, luaL_checkstring(L, 1)); }
 int run_sandboxed(lua_State *L, const std::string &path, int nresults) {
   lua_getfield(L, LUA_REGISTRYINDEX, "ttb.env");
   int status = ttb_sandbox_load(L, path.c_str(), -1);
+  if (status == LUA_ERRFILE) throw ModelError(place(L) + ": " + lua_tostring(L, -1));  // e.g. a FIFO
   if (status == LUA_OK) {
     lua_remove(L, -2);
     status = lua_pcall(L, 0, nresults, 0);
@@ -683,8 +709,8 @@ std::string block_file(const Frontend &f, const std::string &name, std::string &
     if (dot == std::string::npos) break;
     start = dot + 1;
   }
-  if (name.rfind("ttb.", 0) == 0)
-    return std::ifstream(f.libdir + "/" + rel + ".lua") ? f.libdir + "/" + rel + ".lua" : "";
+  if (name.rfind("ttb.", 0) == 0)  // not opened here: ttb_sandbox_load refuses a FIFO
+    return access((f.libdir + "/" + rel + ".lua").c_str(), R_OK) == 0 ? f.libdir + "/" + rel + ".lua" : "";
   char path[TTB_PATH_MAX];
   return ttb_block_find(f.model_file.c_str(), rel.c_str(), path) == 0 ? path : "";
 }
@@ -817,7 +843,9 @@ lua_State *loading = nullptr;  // the state of the model being loaded, for loadi
 const char *loading_line() { return loading ? ttb_sandbox_last_line(loading) : ""; }
 
 Model load_model(const std::string &path, const std::string &libdir) {
-  if (!std::ifstream(path)) throw Error(path + ": cannot open the model file");
+  ttb_error err;
+  if (ttb_input_file(path.c_str(), TTB_SANDBOX_FILE_MAX, "model file", &err) != 0)
+    throw Error(path + ": cannot open the model file (" + err.msg + ")");
   Frontend f;
   f.model.symbols.add(f.model.t, SymKind::Time, 0);
   f.model.source = path;

@@ -25,9 +25,11 @@ cmake --build build-sanitize -j "$jobs"
 [ -n "$gen" ] && export TTB_GEN="$gen"
 supp=$(pwd)/tests/sanitize/lsan.supp
 # The instrumented ttbgen runs several times slower than the normal one (every
-# GiNaC allocation goes through AddressSanitizer). The limit stays a guard
-# against runaway generation; the hostile cases that test it set their own.
+# GiNaC allocation goes through AddressSanitizer) and holds shadow memory.
+# The limits stay a guard against runaway generation; the hostile cases that
+# test them set their own.
 export TTB_GEN_MAX_SECONDS="${TTB_GEN_MAX_SECONDS:-3600}"
+export TTB_GEN_MAX_MEMORY="${TTB_GEN_MAX_MEMORY:-16384}"
 # Stacks are unwound by frame pointers (fast; full unwinding of every
 # allocation made the instrumented ttbgen 4 times slower), except in the MPI
 # ranks, which need full stacks for the suppressions (tests/sweep).

@@ -9,6 +9,7 @@
 #include "ttb_fit_eval.h"
 #include "ttb_fit_report.h"
 #include "ttb_registry.h"
+#include "ttb_sandbox.h"
 #include "ttb_shipped.h"
 
 static const char usage[] =
@@ -20,7 +21,8 @@ static const char usage[] =
     "                    at the start values, then stop\n"
     "  A time history's columns must be in s and in its output's unit. When the runs at the\n"
     "  fitted values read an input beyond its profile, the report is printed, not written,\n"
-    "  and the exit status is 1.\n";
+    "  and the exit status is 1.\n"
+    TTB_SANDBOX_HELP;
 
 /* The fit file's name without directory and .lua. */
 static void base_name(const char *path, char *buf, size_t size) {
