@@ -8,6 +8,7 @@
 
 #include "ttb_fs.h"
 #include "ttb_number.h"
+#include "ttb_text.h"
 #include "ttb_shipped.h"
 
 int ttb_cli_usage(const char *fmt, const char *arg) {
@@ -75,11 +76,22 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
   return ttb_cli_number(opt, value, num) ? TTB_EXIT_USAGE : 1;
 }
 
+int ttb_cli_plain_path(const char *what, const char *path) {
+  char shown[512];
+  if (!ttb_text_has_control(path, 0)) return 0;
+  fprintf(stderr, "ttb: %s \"%s\" holds a control character, which would end a command in the "
+          "plots' scripts; rename it\n(ttb --help for usage)\n", what,
+          ttb_text_shown(shown, sizeof shown, path, 0));
+  return -1;
+}
+
 const char *ttb_cli_folder(const char *opt, const char *value) {
-  if (*value) return value;
-  fprintf(stderr, "ttb: %s takes a folder, got an empty name ('')\n(ttb --help for usage)\n",
-          opt);
-  return NULL;
+  if (!*value) {
+    fprintf(stderr, "ttb: %s takes a folder, got an empty name ('')\n(ttb --help for usage)\n",
+            opt);
+    return NULL;
+  }
+  return ttb_cli_plain_path(opt, value) ? NULL : value;
 }
 
 int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs,

@@ -35,9 +35,15 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
   "                     stiff mode holds down; 1e8 for rk4)\n"                            \
   "  --out-dt D         output interval [s] (rk4: a multiple of --dt)\n"
 
+/* 0 when path holds no control character; else -1, printed (a usage
+   error) naming it as `what`: the files' paths reach gnuplot's scripts and
+   the reports, where a newline would end a command (ttb_text.h). */
+int ttb_cli_plain_path(const char *what, const char *path);
+
 /* The folder of option opt (--out): value, or NULL (printed, a usage error)
    when it is empty, which would name the current folder's parent or the
-   root once a file name is joined to it. */
+   root once a file name is joined to it, or holds a control character
+   (ttb_cli_plain_path). */
 const char *ttb_cli_folder(const char *opt, const char *value);
 
 /* Opens a shipped model or a model file; prints and returns -1 on failure. */

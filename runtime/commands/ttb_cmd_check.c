@@ -86,6 +86,7 @@ static int parse(int argc, char **argv, args *a) {
     }
   }
   if (!a->bridge) return ttb_cli_usage("%s", "name the bridge file: ttb check BRIDGE.lua");
+  if (ttb_cli_plain_path("the bridge file", a->bridge)) return TTB_EXIT_USAGE;
   if (ttb_integrate_check(&a->o.integ, &err)) return ttb_cli_usage("%s", err.msg);
   return 0;
 }

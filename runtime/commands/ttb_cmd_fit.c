@@ -75,6 +75,7 @@ int ttb_cmd_fit(int argc, char **argv) {
     fputs(usage, stderr);
     return 2;
   }
+  if (ttb_cli_plain_path("the fit file", file)) return TTB_EXIT_USAGE;
   log = quiet ? NULL : stdout;
   if (ttb_fit_spec_load(file, &spec, &err)) {
     fprintf(stderr, "ttb: %s\n", err.msg);

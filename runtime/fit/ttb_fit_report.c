@@ -7,6 +7,7 @@
 
 #include "ttb_figure.h"
 #include "ttb_fs.h"
+#include "ttb_text.h"
 
 static double rms(const double *r, const ttb_fit_problem *pb, int ds) {
   double s = 0.0;
@@ -89,8 +90,10 @@ static int write_residuals(const char *path, const ttb_fit_problem *pb,
                 "residual_before,residual_after\n");
   for (k = 0; k < pb->nobs; k++) {
     const ttb_fit_obs *o = &pb->obs[k];
-    fprintf(a.fp, "%s,%ld,\"%s\",%s,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-            pb->data[o->dataset].file, o->line, pb->runs[o->run].label,
+    ttb_text_csv(a.fp, pb->data[o->dataset].file);
+    fprintf(a.fp, ",%ld,", o->line);
+    ttb_text_csv(a.fp, pb->runs[o->run].label);
+    fprintf(a.fp, ",%s,%s,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
             pb->m->output_names[o->output], ttb_fit_stat_name(o->stat), obs_time(pb, o),
             o->value, o->weight, res->model0[k], res->model[k], res->r0[k], res->r[k]);
   }

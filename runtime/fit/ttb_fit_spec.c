@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "ttb_sandbox.h"
+#include "ttb_text.h"
 
 void ttb_fit_spec_init(ttb_fit_spec *s) {
   memset(s, 0, sizeof *s);
@@ -74,11 +75,19 @@ static void *grow(lua_State *L, void *arrp, int *n, size_t sz) {
   return a + sz * (size_t)(*n)++;
 }
 
-/* Path relative to the fit file's directory unless absolute. */
+/* Path relative to the fit file's directory unless absolute. A path with a
+   control character is refused here, at its line: it would reach the
+   plots' scripts and titles (ttb_gnuplot_string refuses it there too, but
+   only after the fit). */
 static char *resolve(lua_State *L, const char *fitfile, const char *path) {
   const char *slash = strrchr(fitfile, '/');
   size_t dl = slash ? (size_t)(slash - fitfile) + 1 : 0;
   char *r;
+  if (ttb_text_has_control(path, 0)) {
+    char shown[256];
+    luaL_error(L, "the file name \"%s\" holds a control character; rename the file",
+               ttb_text_shown(shown, sizeof shown, path, 0));
+  }
   if (path[0] == '/' || dl == 0) return dup_or_die(L, path);
   r = malloc(dl + strlen(path) + 1);
   if (!r) luaL_error(L, "out of memory");

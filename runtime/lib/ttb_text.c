@@ -1,4 +1,4 @@
-/* ttb_text.c: control bytes of user text found and shown as \xHH (ttb_text.h). */
+/* ttb_text.c: control bytes of user text found and shown as \xHH, CSV fields (ttb_text.h). */
 #include "ttb_text.h"
 
 #include <stdio.h>
@@ -28,4 +28,15 @@ char *ttb_text_shown(char *out, size_t n, const char *s, int newlines) {
   }
   out[k] = '\0';
   return out;
+}
+
+void ttb_text_csv(FILE *fp, const char *s) {
+  fputc('"', fp);
+  for (; *s; s++) {
+    unsigned char c = (unsigned char)*s;
+    if (c == '"') fputs("\"\"", fp);
+    else if (is_control(c, 0) || c == '\\') fprintf(fp, "\\x%02x", c);
+    else fputc(c, fp);
+  }
+  fputc('"', fp);
 }

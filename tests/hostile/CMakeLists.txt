@@ -47,15 +47,17 @@ add_test(NAME hostile_interrupted_run
     ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run)
 
 # Random bytes through every user-text field of a model file, through the
-# generator under test, and through a bridge file's name into ttb check's
-# report (test_text_property.c): read back byte for byte, or refused naming
-# the line, and nothing else runs.
+# generator under test, through a bridge file's name into ttb check's report
+# and through a fit file's data file name into ttb fit's residuals and plot
+# (test_text_property.c): read back byte for byte, or refused naming the
+# line, and nothing else runs.
 add_executable(test_text_property test_text_property.c)
 target_link_libraries(test_text_property PRIVATE ttb_app)
 target_include_directories(test_text_property PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 add_test(NAME hostile_text_property
-  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && XDG_CACHE_HOME=\"$1/cache\" \"$0\" \"$1\" \"$2\""
-    $<TARGET_FILE:test_text_property> ${CMAKE_CURRENT_BINARY_DIR}/text_property $<TARGET_FILE:ttb>)
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && cd \"$1\" && XDG_CACHE_HOME=\"$1/cache\" \"$0\" \"$1\" \"$2\" \"$3\""
+    $<TARGET_FILE:test_text_property> ${CMAKE_CURRENT_BINARY_DIR}/text_property $<TARGET_FILE:ttb>
+    ${CMAKE_SOURCE_DIR}/examples/fit_two_mass_chain_y1.csv)
 set_tests_properties(hostile_text_property PROPERTIES ENVIRONMENT
   "TTB_GEN=$<TARGET_FILE:ttbgen>;TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 

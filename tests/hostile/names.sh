@@ -32,19 +32,20 @@ bridge { name = "$2", span = 20, EI = 6e10, mass = 25000, structure = "prestress
 EOF
 }
 
-# gnuplot: an output folder, a bridge file and a fit file whose names hold newlines.
-run 1 'control character' run three_mass --out "$tmp/$evil"
+# gnuplot: an output folder, a bridge file and a fit file whose names hold
+# newlines are refused as arguments (exit 2), before anything is written.
+run 2 'control character' run three_mass --out "$tmp/$evil"
 bridge "$tmp/$evil.lua" "plain"
-run 1 'control character' check "$tmp/$evil.lua" --out "$tmp/check"
+run 2 'control character' check "$tmp/$evil.lua" --out "$tmp/check"
 sed "s|\"fit_two_mass_chain|\"$src/examples/fit_two_mass_chain|" \
   "$src/examples/fit_two_mass_chain.lua" >"$tmp/$evil.lua"
-run 1 'control character' fit "$tmp/$evil.lua" --out "$tmp/fit"
+run 2 'control character' fit "$tmp/$evil.lua" --out "$tmp/fit"
 # ... and a data file named so, named inside a plain fit file.
 cp "$src/examples/fit_two_mass_chain_y1.csv" "$tmp/$evil.csv"
 printf '%s\n' 'model "two_mass_chain"' \
   'fit { "c1", start = 1.5, lower = 1e-3, upper = 100, log = true }' \
   'data { "evil\nsystem(\"touch PWNED\")\n#.csv", output = "y1" }' >"$tmp/data.lua"
-run 1 'control character' fit "$tmp/data.lua" --out "$tmp/fit_data"
+run 1 'data.lua:3: .*control character' fit "$tmp/data.lua" --out "$tmp/fit_data"
 
 # The terminal and the report's title: a bridge named with ESC and BEL.
 printf 'bridge { name = "\\27]0;pwned\\7", span = 20, EI = 6e10, mass = 25000, structure = "prestressed_concrete", ballasted = true, line_speed = 200 }\n' >"$tmp/esc.lua"

@@ -19,6 +19,10 @@
  * `ttb check`: refused with the file's line exactly when it holds a control
  * byte, else the report's HTML title and Markdown heading, their escapes
  * undone, say it byte for byte (and gnuplot drew it in the figures' titles).
+ * And for the name of a fit file's data file, given the data too, through
+ * `ttb fit`: refused with the fit file's line, nothing written, exactly when
+ * it holds a control character, else fitted, and the residuals CSV names the file byte for byte in
+ * its first field (CSV quotes and \xHH undone) and in no other way.
  * The seed of each trial is printed with any failure; TTB_TEXT_TRIALS sets
  * the number of trials.
  */
@@ -308,15 +312,89 @@ static void bridge_trial(const char *root, const char *ttb, unsigned seed) {
             controls ? "to be refused" : "to be accepted", log);
 }
 
+/* The first field of the second line of csv (a header, then rows), its
+   quotes and \xHH escapes undone, into t. */
+static int first_field(const char *csv, text *t) {
+  const char *c = strchr(csv, '\n');
+  if (!c || *++c != '"') return 0;
+  t->n = 0;
+  for (c++; *c; c++) {
+    unsigned v;
+    if (c[0] == '"' && c[1] == '"') append(t, c++, 1);
+    else if (c[0] == '"') return 1;
+    else if (c[0] == '\\' && c[1] == 'x' && sscanf(c + 2, "%2x", &v) == 1) {
+      char b = (char)v;
+      append(t, &b, 1);
+      c += 3;
+    } else append(t, c, 1);
+  }
+  return 0;
+}
+
+static void fit_trial(const char *root, const char *ttb, const char *data, unsigned seed) {
+  text name, got;
+  char dir[4096], path[8400], fit[4200], out[4200], log[4200], doc[1 << 16];
+  char *argv[] = {(char *)ttb, "fit", fit, "--out", out, NULL};
+  int controls, rc, failures = test_failures;
+  size_t i, n;
+  FILE *fp;
+  rng = 0x2545f4914f6cdd1dULL ^ seed;
+  if (next() % 2) hostile(&name);
+  else random_bytes(&name);
+  for (i = n = 0; i < name.n; i++) /* a file name: no '/' or NUL */
+    if (name.s[i] != '/' && name.s[i] != '\0') name.s[n++] = name.s[i];
+  name.n = n;
+  append(&name, ".csv", 4);
+  controls = has_control(&name);
+  snprintf(dir, sizeof dir, "%s/fit_%u", root, seed);
+  CHECK(mkdir(dir, 0700) == 0);
+  snprintf(path, sizeof path, "%s/%.*s", dir, (int)name.n, name.s);
+  slurp(data, doc, sizeof doc);
+  if (!(fp = fopen(path, "w"))) return;
+  fputs(doc, fp);
+  fclose(fp);
+  snprintf(fit, sizeof fit, "%s/f.lua", dir);
+  snprintf(out, sizeof out, "%s/out", dir);
+  snprintf(log, sizeof log, "%s/log", dir);
+  if (!(fp = fopen(fit, "w"))) return;
+  fputs("model \"two_mass_chain\"\nfit { \"c1\", start = 1.5, lower = 1e-3, upper = 100, log = true }\n"
+        "data { ", fp);
+  lua_literal(fp, &name);
+  fputs(", output = \"y1\" }\n", fp);
+  fclose(fp);
+  rc = run(argv, log);
+  slurp(log, doc, sizeof doc);
+  if (controls) {
+    CHECK_INT(rc, 1);
+    CHECK_CONTAINS(doc, "f.lua:3: ");
+    CHECK_CONTAINS(doc, "control character");
+    CHECK(access(out, F_OK) != 0); /* nothing written */
+  } else {
+    CHECK_INT(rc, 0);
+    snprintf(path, sizeof path, "%s/f_residuals.csv", out);
+    slurp(path, doc, sizeof doc);
+    CHECK(first_field(doc, &got) && got.n >= name.n &&
+          !memcmp(got.s + got.n - name.n, name.s, name.n));
+    snprintf(path, sizeof path, "%s/f_fit.png", out);
+    CHECK(access(path, F_OK) == 0);
+  }
+  snprintf(path, sizeof path, "%s/PWNED", dir);
+  CHECK(access(path, F_OK) != 0);
+  if (test_failures != failures)
+    fprintf(stderr, "test_text_property: fit seed %u (%s) failed; log %s\n", seed,
+            controls ? "to be refused" : "to be accepted", log);
+}
+
 int main(int argc, char **argv) {
   const char *env = getenv("TTB_TEXT_TRIALS");
   int trials = env ? atoi(env) : 24, k;
-  if (argc != 2 && argc != 3) {
-    fprintf(stderr, "usage: test_text_property TMPDIR [TTB]\n");
+  if (argc < 2 || argc > 4) {
+    fprintf(stderr, "usage: test_text_property TMPDIR [TTB [FIT_DATA.csv]]\n");
     return 2;
   }
   for (k = 0; k < trials; k++) trial(argv[1], 1000u + (unsigned)k);
-  for (k = 0; argc == 3 && k < trials / 3; k++) bridge_trial(argv[1], argv[2], 2000u + (unsigned)k);
+  for (k = 0; argc >= 3 && k < trials / 3; k++) bridge_trial(argv[1], argv[2], 2000u + (unsigned)k);
+  for (k = 0; argc == 4 && k < trials / 4; k++) fit_trial(argv[1], argv[2], argv[3], 3000u + (unsigned)k);
   printf("test_text_property: %d trials, %d models loaded and read back, %d refused\n", trials,
          accepted, refusals);
   return test_report("test_text_property");
