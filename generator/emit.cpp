@@ -1061,6 +1061,11 @@ std::string Emitter::descriptor(const std::string &hash) {
   c += names("input_descr", [&](size_t i) { return m_.inputs[i].meaning; }, m_.inputs.size());
   c += names("report_names", [&](size_t i) { return m_.reports[i].name; }, m_.reports.size());
   c += names("report_units", [&](size_t i) { return m_.reports[i].unit; }, m_.reports.size());
+  c += names("arg_names", [&](size_t i) { return m_.args[i].name; }, m_.args.size());
+  std::vector<double> arg_values;
+  for (const Arg &a : m_.args) arg_values.push_back(a.value);
+  c += c_array("double", n + "_arg_values", arg_values, c_number, false);
+  c += names("arg_descr", [&](size_t i) { return m_.args[i].meaning; }, m_.args.size());
   auto field = [&](const std::string &f, const std::string &v) { c += "  ." + f + " = " + v + ",\n"; };
   auto own = [&](const std::string &f) { field(f, n + "_" + f); };
   c += "const ttb_model " + n + "_model = {\n";
@@ -1081,6 +1086,8 @@ std::string Emitter::descriptor(const std::string &hash) {
                         "output_relative", "output_event", "input_names", "input_units", "input_descr", "report_names",
                         "report_units"})
     own(f);
+  field("narg", str(m_.args.size()));
+  for (const char *f : {"arg_names", "arg_values", "arg_descr"}) own(f);
   field("ninput", str(m_.inputs.size()));
   field("input_base", str(input_base_));
   field("nreport", str(m_.reports.size()));

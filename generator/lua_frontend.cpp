@@ -42,6 +42,7 @@ struct Frontend {
   std::map<std::string, SourcePlace> taken;  // every declared name, where
   std::set<std::string> outputs;
   SourcePlace duration_where;  // where duration() was called, once it was
+  std::map<std::string, double> given;  // ttbgen --arg NAME=VALUE
 };
 
 Frontend &frontend(lua_State *L) {
@@ -675,6 +676,42 @@ int l_parameters_in(lua_State *L) {
 // fail("message"): a model error at the current line, for building blocks.
 int l_fail(lua_State *L) { fail(L, luaL_checkstring(L, 1)); }
 
+// arg("NAME", default, "meaning") -> the value ttbgen --arg NAME=VALUE gave,
+// else the default: an integer when it is one (for j = 1, MODES works).
+int l_arg(lua_State *L) {
+  Frontend &f = frontend(L);
+  std::string name = string_arg(L, 1);
+  claim_name(L, name, "argument");
+  Arg a;
+  a.name = name;
+  if (lua_type(L, 2) != LUA_TNUMBER || !std::isfinite(lua_tonumber(L, 2)))
+    fail(L, "argument '" + name + "': the default must be a finite number");
+  a.value = lua_tonumber(L, 2);
+  a.meaning = text_arg(L, 3, "argument '" + name + "': the meaning");
+  a.where = place(L);
+  auto given = f.given.find(name);
+  if (given != f.given.end()) a.value = given->second;
+  f.model.args.push_back(a);
+  if (a.value == std::floor(a.value) && std::fabs(a.value) < 9007199254740992.0)
+    lua_pushinteger(L, lua_Integer(a.value));
+  else
+    lua_pushnumber(L, a.value);
+  return 1;
+}
+
+// An --arg the model declared no arg() for: the names it has.
+void check_given(const Model &m, const std::map<std::string, double> &given) {
+  for (const auto &g : given) {
+    if (std::any_of(m.args.begin(), m.args.end(), [&](const Arg &a) { return a.name == g.first; }))
+      continue;
+    std::string names;
+    for (const Arg &a : m.args) names += (names.empty() ? "" : ", ") + a.name;
+    throw Error("model " + m.name + " has no argument " + g.first +
+                (names.empty() ? "; it declares none (arg(\"NAME\", default, \"meaning\"))"
+                               : "; its arguments: " + names));
+  }
+}
+
 // ---- running files in the sandbox (ttb_sandbox.h) ----
 
 // Load and run a chunk from path with the model environment as _ENV; leaves
@@ -756,7 +793,7 @@ void build_sandbox(lua_State *L, Frontend &f) {
       {"duration", guard<l_duration>},     {"report", guard<l_report>},
       {"input", guard<l_input>},     {"is_parameter", guard<l_is_parameter>},
       {"value", guard<l_value>},           {"parameters_in", guard<l_parameters_in>},
-      {"require", guard<l_require>},
+      {"require", guard<l_require>},      {"arg", guard<l_arg>},
       {"span", guard<l_span>},            {"fail", guard<l_fail>},
       {"positive_power", guard<l_positive_power>},
       {"sin", guard<math1<ex_sin, n_sin>>},    {"cos", guard<math1<ex_cos, n_cos>>},
@@ -842,7 +879,8 @@ lua_State *loading = nullptr;  // the state of the model being loaded, for loadi
 
 const char *loading_line() { return loading ? ttb_sandbox_last_line(loading) : ""; }
 
-Model load_model(const std::string &path, const std::string &libdir) {
+Model load_model(const std::string &path, const std::string &libdir,
+                 const std::map<std::string, double> &given) {
   ttb_error err;
   if (ttb_input_file(path.c_str(), TTB_SANDBOX_FILE_MAX, "model file", &err) != 0)
     throw Error(path + ": cannot open the model file (" + err.msg + ")");
@@ -855,6 +893,7 @@ Model load_model(const std::string &path, const std::string &libdir) {
   f.libdir = libdir;
   f.model_file = path;
   f.chunk = "@" + path;
+  f.given = given;
 
   lua_State *L = ttb_sandbox_open(nullptr);
   if (!L) throw Error("cannot create a Lua state");
@@ -868,6 +907,7 @@ Model load_model(const std::string &path, const std::string &libdir) {
   std::string message = status == LUA_OK ? "" : ttb_sandbox_message(L, status);
   ttb_sandbox_close(L);
   if (status != LUA_OK) throw Error(message);
+  check_given(f.model, given);
   if (f.model.coords.empty()) throw Error(path + ": the model declares no coordinate");
   if (f.model.kinetic.empty()) throw Error(path + ": the model has no kinetic energy");
   return std::move(f.model);

@@ -12,6 +12,9 @@
 //   input("name", "unit", "meaning")          a function of position (a table)
 //   span(x, a, b)                             1 on [a, b], 0 elsewhere
 //   value(e), is_parameter(e), parameters_in(e)   questions building blocks ask
+//   arg("NAME", default, "meaning")          a structural argument: the number
+//                                             ttbgen --arg NAME=VALUE gives, else
+//                                             the default (an integer when it is one)
 //   fail("message"), require "ttb.<block>", print(...) (to stderr)
 //   sin cos tan exp log sqrt abs sinh cosh atan, pi   on numbers and expressions
 // and a safe part of Lua's library: the basic functions without load, dofile,
@@ -19,13 +22,16 @@
 // `require` loads only the building blocks `ttb.<name>` from the library
 // folder. Any mistake stops loading with a ttb::Error naming file and line.
 #pragma once
+#include <map>
 #include <string>
 
 #include "model.h"
 
 namespace ttb {
-// libdir is the folder that holds ttb/<block>.lua (the project's models/).
-Model load_model(const std::string &path, const std::string &libdir);
+// libdir is the folder that holds ttb/<block>.lua (the project's models/);
+// given the values of the model's arg()s (an error names one it lacks).
+Model load_model(const std::string &path, const std::string &libdir,
+                 const std::map<std::string, double> &given = {});
 // While a model loads, "file:line" of the Lua line last seen running (for the
 // message when a limit stops the generator), else "".
 const char *loading_line();

@@ -1,7 +1,7 @@
 // ttbgen: the model compiler. One pipeline of named stages:
 //   load (Lua model file -> Model)  ->  derive (Euler–Lagrange)  ->
 //   optimise and emit (C source and header)  ->  verify (compile, check).
-// Usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR]
+// Usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR] [--arg NAME=VALUE]...
 #include <dirent.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <map>
 
 #include "blame.h"
 #include "emit.h"
@@ -23,6 +24,8 @@
 #include "ttb_hash.h"
 #include "ttb_interrupt.h"
 #include "ttb_names.h"
+#include "ttb_number.h"
+#include "ttb_registry.h"
 #include "ttb_paths.h"
 #include "errors.h"
 #include "lagrange.h"
@@ -221,9 +224,27 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
   return report;
 }
 
+// --arg NAME=VALUE into given (ttb_model_arg_parse); false, with the
+// message printed, when malformed or NAME is given twice.
+bool add_arg(const char *text, std::map<std::string, double> &given) {
+  ttb_model_arg a;
+  ttb_error err;
+  double v;
+  if (ttb_model_arg_parse(text, &a, &err) != 0) {
+    std::fprintf(stderr, "ttbgen: %s\n", err.msg);
+    return false;
+  }
+  ttb_number(a.value, &v);
+  if (!given.emplace(a.name, v).second) {
+    std::fprintf(stderr, "ttbgen: --arg %s: given twice\n", a.name);
+    return false;
+  }
+  return true;
+}
+
 int usage(std::ostream &out, int status) {
   out << "usage: ttbgen MODEL.lua --out DIR [--so] [--lib LIBDIR] [--include DIR] [--deps FILE]\n"
-         "              [--key HEX]\n"
+         "              [--key HEX] [--arg NAME=VALUE]...\n"
          "       ttbgen MODEL.lua --check DIR   is DIR/<model>.c/.h fresh and untouched?\n"
          "  --out DIR      write DIR/<model>.c and DIR/<model>.h (DIR made when missing,\n"
          "                 its parent must exist; refused before any work otherwise)\n"
@@ -232,6 +253,8 @@ int usage(std::ostream &out, int status) {
          "                 (my/block) a line\n"
          "  --key HEX      the cache key of the model file (ttb's cache): the descriptor's\n"
          "                 hash is then this key extended by the user's blocks\n"
+         "  --arg NAME=VALUE  the value of the model's arg(\"NAME\", default, ...), a decimal\n"
+         "                 number (repeatable); a NAME the model declares no arg() for is refused\n"
          "  --lib LIBDIR   building-block library (holds ttb/*.lua), default $TTB_LIB or\n"
          "                 " << path_of(ttb_library_path) << "\n"
          "  --include DIR  folder of ttb_model.h, default " << path_of(ttb_include_path) << "\n"
@@ -249,6 +272,7 @@ int main(int argc, char **argv) {
   std::string model_path, out_dir, check_dir, deps_file, file_key, libdir = path_of(ttb_library_path),
                                                include_dir = path_of(ttb_include_path);
   bool keep_so = false;
+  std::map<std::string, double> given;
   double max_seconds = env_number("TTB_GEN_MAX_SECONDS", 120);
   double max_memory = env_number("TTB_GEN_MAX_MEMORY", 4096);
   for (int i = 1; i < argc; ++i) {
@@ -259,6 +283,9 @@ int main(int argc, char **argv) {
     else if (a == "--so") keep_so = true;
     else if (a == "--deps" && i + 1 < argc) deps_file = argv[++i];
     else if (a == "--key" && i + 1 < argc) file_key = argv[++i];
+    else if (a == "--arg" && i + 1 < argc) {
+      if (!add_arg(argv[++i], given)) return usage(std::cerr, 2);
+    }
     else if ((a == "--max-seconds" || a == "--max-memory") && i + 1 < argc) {
       char *end;
       double v = std::strtod(argv[++i], &end);
@@ -285,7 +312,7 @@ int main(int argc, char **argv) {
     }
     prepare_out(out_dir);
     auto t0 = Clock::now();
-    ttb::Model model = ttb::load_model(model_path, libdir);
+    ttb::Model model = ttb::load_model(model_path, libdir, given);
     model.source = display_source(model_path, libdir);
     ttb::suspect_largest(model);
     double t_load = seconds_since(t0), t_derive = 0, t_emit = 0, t_verify = 0;

@@ -59,6 +59,14 @@ struct Report {
   GiNaC::ex value;
 };
 
+// A structural argument, arg("NAME", default, "meaning"): a number the model
+// file reads while it loads (cars, modes), given by ttbgen --arg NAME=VALUE.
+struct Arg {
+  std::string name, meaning;
+  double value = 0;  // the one given, else the default
+  SourcePlace where;
+};
+
 // One contribution to the kinetic energy, kept apart so that the mass-matrix
 // structure (constant part plus low-rank updates) can be read off it.
 struct KineticTerm {
@@ -89,6 +97,7 @@ struct Model {
   std::vector<Output> outputs;
   std::vector<Input> inputs;
   std::vector<Report> reports;
+  std::vector<Arg> args;     // in the order declared
   std::vector<Contribution> contributions;
   std::vector<UserBlock> blocks;  // the user's blocks it loaded, in order (not the library's)
   GiNaC::ex duration;        // default end time, a parameter expression

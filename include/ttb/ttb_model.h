@@ -30,7 +30,7 @@
 extern "C" {
 #endif
 
-#define TTB_MODEL_ABI 5 /* bumped whenever this struct changes */
+#define TTB_MODEL_ABI 6 /* bumped whenever this struct changes */
 
 typedef struct ttb_sparsity {
   int nrow, ncol;
@@ -81,6 +81,10 @@ typedef struct ttb_model {
   int nreport;                     /* derived quantities of the parameters alone */
   const char *const *report_names; /* nreport */
   const char *const *report_units; /* nreport */
+  int narg;                        /* structural arguments: arg() in the model file */
+  const char *const *arg_names;    /* narg */
+  const double *arg_values;        /* narg, the values it was generated with */
+  const char *const *arg_descr;    /* narg, one line each */
 
   const ttb_sparsity *jac_x_sparsity;  /* nx x nx pattern of dF/dx          */
   const ttb_sparsity *stiff_sparsity;  /* nq x nq pattern of dg/dq (static)  */

@@ -111,9 +111,24 @@ int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs
   return 1;
 }
 
-int ttb_cli_open(const char *arg, ttb_model_handle *h) {
+int ttb_cli_arg_option(const char *opt, const char *value, ttb_cli_args *a) {
   ttb_error err;
-  if (ttb_model_open(arg, ttb_shipped_models, h, &err)) {
+  int i;
+  if (strcmp(opt, "--arg") != 0) return 0;
+  if (a->n == TTB_MODEL_MAX_ARGS) return ttb_cli_usage("%s", "too many --arg (at most 64)");
+  if (ttb_model_arg_parse(value, &a->v[a->n], &err)) return ttb_cli_usage("%s", err.msg);
+  for (i = 0; i < a->n; i++)
+    if (strcmp(a->v[i].name, a->v[a->n].name) == 0)
+      return ttb_cli_usage("--arg %s: given twice", a->v[i].name);
+  a->n++;
+  return 1;
+}
+
+int ttb_cli_open(const char *arg, ttb_model_handle *h) { return ttb_cli_open_args(arg, NULL, h); }
+
+int ttb_cli_open_args(const char *arg, const ttb_cli_args *a, ttb_model_handle *h) {
+  ttb_error err;
+  if (ttb_model_open_args(arg, a ? a->v : NULL, a ? a->n : 0, ttb_shipped_models, h, &err)) {
     fprintf(stderr, "ttb: %s\n", err.msg);
     return -1;
   }

@@ -48,6 +48,23 @@ const char *ttb_cli_folder(const char *opt, const char *value);
 
 /* Opens a shipped model or a model file; prints and returns -1 on failure. */
 int ttb_cli_open(const char *arg, ttb_model_handle *h);
+
+/* --arg NAME=VALUE, the structural arguments of a model (arg() in its file). */
+typedef struct ttb_cli_args {
+  ttb_model_arg v[TTB_MODEL_MAX_ARGS];
+  int n;
+} ttb_cli_args;
+/* When opt is --arg: adds value to a and returns 1; 0 when opt is another
+   option; TTB_EXIT_USAGE (printed) when value is not NAME=VALUE with a
+   decimal VALUE (ttb_model_arg_parse), NAME is given twice or too many are. */
+int ttb_cli_arg_option(const char *opt, const char *value, ttb_cli_args *a);
+#define TTB_CLI_ARG_USAGE                                                                  \
+  "  --arg NAME=VALUE   structural argument NAME of the model, arg(\"NAME\", ...) in its\n" \
+  "                     file (cars, modes; ttb info lists them), a decimal number\n"      \
+  "                     (repeatable); a shipped MODEL is then generated from\n"          \
+  "                     models/MODEL.lua (cached per value), not its compiled-in copy\n"
+/* ttb_cli_open with the arguments a (NULL: none), ttb_model_open_args. */
+int ttb_cli_open_args(const char *arg, const ttb_cli_args *a, ttb_model_handle *h);
 /* Parameter overrides "name=value", from --set arguments and --set-file
    files (one per line, # comments; the result file of `ttb fit`). */
 typedef struct ttb_setlist {

@@ -15,6 +15,7 @@
 #include "ttb_blocks.h"
 #include "ttb_fs.h"
 #include "ttb_hash.h"
+#include "ttb_number.h"
 #include "ttb_paths.h"
 #include "ttb_cache.h"
 #include "ttb_spawn.h"
@@ -105,8 +106,33 @@ static void hash_compiler(uint64_t *h) {
   }
 }
 
+int ttb_model_arg_parse(const char *text, ttb_model_arg *a, ttb_error *err) {
+  const char *eq = strchr(text, '=');
+  size_t len = eq ? (size_t)(eq - text) : 0, i;
+  double v;
+  int ok = eq && len > 0 && len < sizeof a->name &&
+           (text[0] == '_' || (text[0] >= 'a' && text[0] <= 'z') || (text[0] >= 'A' && text[0] <= 'Z'));
+  for (i = 1; ok && i < len; i++)
+    ok = text[i] == '_' || (text[i] >= 'a' && text[i] <= 'z') || (text[i] >= 'A' && text[i] <= 'Z') ||
+         (text[i] >= '0' && text[i] <= '9');
+  if (!ok)
+    return ttb_fail(err, TTB_EINVAL, "--arg %.200s: not NAME=VALUE with NAME an identifier", text);
+  if (ttb_number(eq + 1, &v) != 0)
+    return ttb_fail(err, TTB_EINVAL, "--arg %.200s: the value '%.100s' is not a decimal number", text,
+                    eq + 1);
+  memcpy(a->name, text, len);
+  a->name[len] = '\0';
+  ttb_number_text(v, a->value, sizeof a->value);
+  return 0;
+}
+
 int ttb_model_hash(const char *file, const char *libdir, const char *gen, char hex[17],
                    ttb_error *err) {
+  return ttb_model_hash_args(file, libdir, gen, NULL, 0, hex, err);
+}
+
+int ttb_model_hash_args(const char *file, const char *libdir, const char *gen,
+                        const ttb_model_arg *args, int nargs, char hex[17], ttb_error *err) {
   uint64_t h = TTB_HASH_START;
   pathlist l = {NULL, 0, 0};
   char abi[64];
@@ -138,6 +164,10 @@ int ttb_model_hash(const char *file, const char *libdir, const char *gen, char h
   if (getenv("TTB_PATH")) hash_text(&h, getenv("TTB_PATH"));
   ttb_hash_file(&h, gen); /* a rebuilt generator invalidates the cache; a missing one shows later */
   hash_compiler(&h);
+  for (i = 0; i < (size_t)nargs; i++) { /* another value is another entry */
+    hash_text(&h, args[i].name);
+    hash_text(&h, args[i].value);
+  }
   ttb_hash_hex(h, hex);
   return 0;
 }
@@ -179,14 +209,16 @@ static void read_head(const char *path, char *buf, size_t size) {
   buf[n] = '\0';
 }
 
-/* Runs `gen file --out dir --so --lib lib --deps list --key key`, stdout and
-   stderr to dir/ttbgen.log. */
+/* Runs `gen file --out dir --so --lib lib --deps list --key key` and
+   `--arg NAME=VALUE` for each of the nargs args, stdout and stderr to
+   dir/ttbgen.log. */
 static int run_generator(const char *gen, const char *file, const char *dir, const char *lib,
-                         const char *list, const char *key, ttb_error *err) {
+                         const char *list, const char *key, const ttb_model_arg *args,
+                         int nargs, ttb_error *err) {
   char log[TTB_PATH_MAX], out[LOG_SHOWN + 1], why[TTB_ERROR_MAX];
-  char *argv[12];
+  char *argv[12 + 2 * TTB_MODEL_MAX_ARGS], given[TTB_MODEL_MAX_ARGS][sizeof args->name + sizeof args->value + 1];
   ttb_child child;
-  int rc;
+  int rc, i;
   if (!ttb_have_program(gen))
     return ttb_fail(err, TTB_EGEN,
                     "cannot run the generator %s: not an executable program (build target "
@@ -204,7 +236,12 @@ static int run_generator(const char *gen, const char *file, const char *dir, con
   argv[8] = (char *)list;
   argv[9] = "--key";
   argv[10] = (char *)key;
-  argv[11] = NULL;
+  for (i = 0; i < nargs; i++) {
+    snprintf(given[i], sizeof given[i], "%s=%s", args[i].name, args[i].value);
+    argv[11 + 2 * i] = "--arg";
+    argv[12 + 2 * i] = given[i];
+  }
+  argv[11 + 2 * nargs] = NULL;
   if ((rc = ttb_spawn(&child, argv, log, 0, err)) ||
       (rc = ttb_spawn_wait(&child, "ttbgen", err)) == 0)
     return rc;
@@ -218,8 +255,9 @@ static int run_generator(const char *gen, const char *file, const char *dir, con
    not valid, or its blocks changed or moved) in a private directory renamed
    into place. */
 static int ensure_generated(const char *file, const char *name, const char *root,
-                            const char *key, const char *gen, const char *lib, char *so,
-                            char seal[17], int *generated, ttb_error *err) {
+                            const char *key, const char *gen, const char *lib,
+                            const ttb_model_arg *args, int nargs, char *so, char seal[17],
+                            int *generated, ttb_error *err) {
   char tmp[TTB_PATH_MAX], tmpso[TTB_PATH_MAX], deps[TTB_PATH_MAX];
   int rc, lock;
   *generated = 0;
@@ -229,7 +267,7 @@ static int ensure_generated(const char *file, const char *name, const char *root
   if ((rc = ttb_cache_begin(root, key, tmp, &lock, err))) return rc;
   if (ttb_pathf(deps, "%s/%s.deps", tmp, name) || ttb_pathf(tmpso, "%s/%s.so", tmp, name))
     rc = ttb_fail(err, TTB_EIO, "cache path too long under %s", root);
-  if (!rc) rc = run_generator(gen, file, tmp, lib, deps, key, err);
+  if (!rc) rc = run_generator(gen, file, tmp, lib, deps, key, args, nargs, err);
   if (!rc && access(tmpso, R_OK) != 0)
     rc = ttb_fail(err, TTB_EGEN, "ttbgen succeeded on %s but wrote no %s.so", file, name);
   if (rc) {
@@ -301,34 +339,60 @@ static int load_entry(const char *file, const char *name, const char *seal, ttb_
   return rc;
 }
 
-static int open_file(const char *file, ttb_model_handle *h, ttb_error *err) {
+static int open_file(const char *file, const ttb_model_arg *args, int nargs, ttb_model_handle *h,
+                     ttb_error *err) {
   char gen[TTB_PATH_MAX], lib[TTB_PATH_MAX], name[256], key[17], root[TTB_PATH_MAX], seal[17];
   int rc, stale, tries;
 
   ttb_generator_path(gen, sizeof gen);
   ttb_library_path(lib, sizeof lib);
   if ((rc = model_name(file, name, sizeof name, err))) return rc;
-  if ((rc = ttb_model_hash(file, lib, gen, key, err))) return rc;
+  if (nargs < 0 || nargs > TTB_MODEL_MAX_ARGS)
+    return ttb_fail(err, TTB_EINVAL, "model file %s: at most %d arguments", file, TTB_MODEL_MAX_ARGS);
+  if ((rc = ttb_model_hash_args(file, lib, gen, args, nargs, key, err))) return rc;
   if ((rc = ttb_cache_root(root, err))) return rc;
   for (tries = 0; tries < 2; tries++) { /* a stale descriptor: made again, once */
-    rc = ensure_generated(file, name, root, key, gen, lib, h->so_path, seal, &h->generated, err);
+    rc = ensure_generated(file, name, root, key, gen, lib, args, nargs, h->so_path, seal,
+                          &h->generated, err);
     if (rc || (rc = load_entry(file, name, seal, h, &stale, err)) == 0 || !stale) return rc;
     ttb_cache_remove(root, key);
   }
   return rc;
 }
 
+/* The file of shipped model m in the block library's folder, generated
+   with the nargs arguments args instead of its compiled-in copy. */
+static int open_shipped_file(const ttb_model *m, const ttb_model_arg *args, int nargs,
+                             ttb_model_handle *h, ttb_error *err) {
+  char lib[TTB_PATH_MAX], file[TTB_PATH_MAX];
+  ttb_library_path(lib, sizeof lib);
+  if (ttb_pathf(file, "%s/%s.lua", lib, m->name))
+    return ttb_fail(err, TTB_EIO, "the block library's path %s is too long", lib);
+  if (access(file, R_OK) != 0)
+    return ttb_fail(err, TTB_ENOTFOUND,
+                    "model %s with --arg: its file %s is not there (set TTB_LIB): %s", m->name,
+                    file, strerror(errno));
+  return open_file(file, args, nargs, h, err);
+}
+
 int ttb_model_open(const char *arg, const ttb_model *const *shipped, ttb_model_handle *h,
                    ttb_error *err) {
+  return ttb_model_open_args(arg, NULL, 0, shipped, h, err);
+}
+
+int ttb_model_open_args(const char *arg, const ttb_model_arg *args, int nargs,
+                        const ttb_model *const *shipped, ttb_model_handle *h, ttb_error *err) {
   const ttb_model *const *s;
+  const ttb_model *m;
   char names[1024];
   size_t k = 0;
   h->model = NULL;
   h->dl = NULL;
   h->generated = 0;
   h->so_path[0] = '\0';
-  if (ends_with(arg, ".lua")) return open_file(arg, h, err);
-  if ((h->model = ttb_model_find(shipped, arg))) return check_abi(h->model, "shipped", err);
+  if (ends_with(arg, ".lua")) return open_file(arg, args, nargs, h, err);
+  if ((m = ttb_model_find(shipped, arg)) && nargs > 0) return open_shipped_file(m, args, nargs, h, err);
+  if ((h->model = m)) return check_abi(h->model, "shipped", err);
   names[0] = '\0';
   for (s = shipped; *s && k + 2 < sizeof names; s++)
     k += (size_t)snprintf(names + k, sizeof names - k, "%s%s", k ? ", " : "", (*s)->name);

@@ -22,6 +22,10 @@
 #include "ttb_model.h"
 #include "ttb_status.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef struct ttb_model_handle {
   const ttb_model *model;
   void *dl;      /* dlopen handle for a generated model, NULL for a shipped one */
@@ -29,6 +33,20 @@ typedef struct ttb_model_handle {
   int generated; /* 1 when ttbgen ran for this open (cache miss) */
   char so_path[4096];
 } ttb_model_handle;
+
+/* A structural argument of a model file, arg("NAME", ...) in it: given as
+   NAME=VALUE (ttbgen --arg, ttb COMMAND --arg), VALUE kept in its shortest
+   decimal text (ttb_number_text), so 4 and 4.0 are one argument. */
+#define TTB_MODEL_MAX_ARGS 64 /* structural arguments given to one model */
+typedef struct ttb_model_arg {
+  char name[129];
+  char value[32];
+} ttb_model_arg;
+
+/* Reads text "NAME=VALUE" into *a: NAME an identifier (at most 128
+   characters), VALUE a decimal number (ttb_number). TTB_EINVAL naming the
+   text otherwise. */
+int ttb_model_arg_parse(const char *text, ttb_model_arg *a, ttb_error *err);
 
 /* The model called name in the NULL-terminated list, or NULL. */
 const ttb_model *ttb_model_find(const ttb_model *const *list, const char *name);
@@ -42,11 +60,28 @@ const ttb_model *ttb_model_find(const ttb_model *const *list, const char *name);
 int ttb_model_open(const char *arg, const ttb_model *const *shipped, ttb_model_handle *h,
                    ttb_error *err);
 
+/*
+ * ttb_model_open with the nargs (at most TTB_MODEL_MAX_ARGS) structural
+ * arguments args of the model file:
+ * part of the cache key and given to ttbgen as --arg NAME=VALUE. A shipped
+ * model's name with arguments is generated from its file in the block
+ * library's folder (models/<name>.lua, ttb_library_path) instead of the
+ * compiled-in copy. nargs = 0 is ttb_model_open.
+ */
+int ttb_model_open_args(const char *arg, const ttb_model_arg *args, int nargs,
+                        const ttb_model *const *shipped, ttb_model_handle *h, ttb_error *err);
+
 /* Releases h (dlclose for a generated model). */
 void ttb_model_close(ttb_model_handle *h);
 
 /* The key of model file `file` as 16 hex digits (see above). */
 int ttb_model_hash(const char *file, const char *libdir, const char *gen, char hex[17],
                    ttb_error *err);
+/* The key of file generated with the nargs arguments args (none: its key). */
+int ttb_model_hash_args(const char *file, const char *libdir, const char *gen,
+                        const ttb_model_arg *args, int nargs, char hex[17], ttb_error *err);
 
+#ifdef __cplusplus
+}
+#endif
 #endif

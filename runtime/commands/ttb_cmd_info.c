@@ -9,9 +9,13 @@
 #include "ttb_names.h"
 
 static const char usage[] =
-    "usage: ttb info MODEL [--set NAME=VALUE]...\n"
-    "  prints the sizes, mass-matrix kind, coordinates, parameters (with overrides),\n"
-    "  outputs, inputs and reports (quantities of the parameters) of MODEL\n";
+    "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]...\n"
+    "  prints the sizes, mass-matrix kind, structural arguments (with the values it\n"
+    "  was generated with), coordinates, parameters (with overrides), outputs, inputs\n"
+    "  and reports (quantities of the parameters) of MODEL\n"
+    "  --set NAME=VALUE   override a parameter (repeatable)\n"
+    TTB_CLI_ARG_USAGE;
+#define INFO_USAGE "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]..." 
 
 static int nnz(const ttb_sparsity *s) { return s ? s->colind[s->ncol] : -1; }
 
@@ -26,6 +30,9 @@ static void print(const ttb_instance *in, const double *r) {
   if (m->mass_kind == TTB_MASS_TIME) printf(" (low-rank update, rank %d)", m->mass_rank);
   printf("\n  nonzeros dF/dx %d, dg/dq %d\n", nnz(m->jac_x_sparsity), nnz(m->stiff_sparsity));
   if (m->duration && m->duration(in->p, &t_end) == 0) printf("  duration %g s\n", t_end);
+  if (m->narg) printf("arguments (structural: --arg NAME=VALUE generates the model again):\n");
+  for (i = 0; i < m->narg; i++)
+    printf("  %-20s = %-12.17g  %s\n", m->arg_names[i], m->arg_values[i], m->arg_descr[i]);
   printf("coordinates:\n");
   for (i = 0; i < m->nq; i++)
     printf("  %-20s [%s]  %s\n", m->coord_names[i], m->coord_units[i],
@@ -58,16 +65,19 @@ int ttb_cmd_info(int argc, char **argv) {
   ttb_instance *in;
   ttb_error err;
   double *r = NULL;
-  int i, rc = EXIT_FAILURE;
+  ttb_cli_args margs = {0};
+  int i, used, rc = EXIT_FAILURE;
   if (ttb_cli_help(argc, argv, usage)) return 0;
-  if (argc < 1 || argc % 2 == 0) return ttb_cli_usage("%s", "usage: ttb info MODEL [--set NAME=VALUE]...");
+  if (argc < 1 || argc % 2 == 0) return ttb_cli_usage("%s", INFO_USAGE);
   for (i = 1; i < argc; i += 2)
-    if (strcmp(argv[i], "--set") != 0)
-      return ttb_cli_usage("%s", "usage: ttb info MODEL [--set NAME=VALUE]...");
-  if (ttb_cli_open(argv[0], &h) != 0) return EXIT_FAILURE;
+    if ((used = ttb_cli_arg_option(argv[i], argv[i + 1], &margs)) == TTB_EXIT_USAGE)
+      return used;
+    else if (!used && strcmp(argv[i], "--set") != 0)
+      return ttb_cli_usage("%s", INFO_USAGE);
+  if (ttb_cli_open_args(argv[0], &margs, &h) != 0) return EXIT_FAILURE;
   if (!(in = ttb_instance_new(h.model, &err))) goto fail;
   for (i = 1; i < argc; i += 2)
-    if (ttb_instance_assign(in, argv[i + 1], &err)) goto fail;
+    if (strcmp(argv[i], "--set") == 0 && ttb_instance_assign(in, argv[i + 1], &err)) goto fail;
   if (h.model->nreport) {
     if (!(r = malloc(sizeof(double) * (size_t)h.model->nreport))) goto fail;
     if (h.model->reports(in->p, r)) free(r), r = NULL;

@@ -22,6 +22,7 @@ static const char usage[] =
     "  indefinite stiffness, e.g. a negative spring: the state is unstable) prints as\n"
     "  'unstable' with its growth rate sqrt(-omega^2), and a warning follows the table\n"
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
+    TTB_CLI_ARG_USAGE
     "  --keep P,Q,...     only the coordinates matching these shell patterns (others held)\n"
     "  --count N          how many of the lowest modes to print (default 12)\n"
     "  --t T              time of the linearisation (default 0)\n";
@@ -31,15 +32,18 @@ typedef struct modes_opts {
   int nsets, count;
   const char *keep;
   double t;
+  ttb_cli_args args; /* --arg */
 } modes_opts;
 
 static int parse(int argc, char **argv, modes_opts *o) {
-  int i;
+  int i, used;
   double count;
   for (i = 1; i < argc; i += 2) {
     const char *a = argv[i];
     if (i + 1 >= argc) return ttb_cli_usage("option %s needs a value", a);
-    if (strcmp(a, "--set") == 0) o->sets[o->nsets++] = argv[i + 1];
+    if ((used = ttb_cli_arg_option(a, argv[i + 1], &o->args)) == TTB_EXIT_USAGE) return used;
+    if (used) ;  /* an argument of the model */
+    else if (strcmp(a, "--set") == 0) o->sets[o->nsets++] = argv[i + 1];
     else if (strcmp(a, "--keep") == 0) o->keep = argv[i + 1];
     else if (strcmp(a, "--t") == 0) {
       if (ttb_cli_number(a, argv[i + 1], &o->t)) return TTB_EXIT_USAGE;
@@ -135,7 +139,7 @@ int ttb_cmd_modes(int argc, char **argv) {
     free(o.sets);
     return rc;
   }
-  if (ttb_cli_open(argv[0], &h) != 0) {
+  if (ttb_cli_open_args(argv[0], &o.args, &h) != 0) {
     free(o.sets);
     return EXIT_FAILURE;
   }

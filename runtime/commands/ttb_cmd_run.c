@@ -15,6 +15,7 @@ static const char usage[] =
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
     "  --set-file FILE    overrides from FILE (a regular file), one name=value a line\n"
     "                     (e.g. ttb fit's result)\n"
+    TTB_CLI_ARG_USAGE
     TTB_CLI_INPUT_USAGE
     TTB_CLI_MODES_USAGE
     TTB_CLI_INTEGRATE_USAGE
@@ -29,9 +30,10 @@ static const char usage[] =
     "                     its grade, into OUT/MODEL_comfort.csv\n";
 
 /* Parses the run options in argv[0..argc) into o, the overrides into sets
-   the input profiles into inputs and the modal bridges into modes. */
+   the input profiles into inputs, the modal bridges into modes and the
+   model's arguments into margs. */
 static int parse(int argc, char **argv, ttb_run_opts *o, ttb_setlist *sets, ttb_setlist *inputs,
-                 ttb_setlist *modes) {
+                 ttb_setlist *modes, ttb_cli_args *margs) {
   ttb_error err;
   int i, used;
   for (i = 0; i < argc; i++) {
@@ -45,10 +47,11 @@ static int parse(int argc, char **argv, ttb_run_opts *o, ttb_setlist *sets, ttb_
                                                     : "unexpected argument '%s'",
                            a);
     if ((used = ttb_cli_integrate_option(a, argv[i + 1], &o->integ)) == TTB_EXIT_USAGE ||
-        (!used && (used = ttb_cli_input_option(a, argv[i + 1], inputs, modes)) == TTB_EXIT_USAGE))
+        (!used && (used = ttb_cli_input_option(a, argv[i + 1], inputs, modes)) == TTB_EXIT_USAGE) ||
+        (!used && (used = ttb_cli_arg_option(a, argv[i + 1], margs)) == TTB_EXIT_USAGE))
       return used;
     if (used)
-      ;  /* an integration or input option */
+      ;  /* an integration, input or argument option */
     else if (strcmp(a, "--set") == 0)
       ttb_setlist_add(sets, argv[i + 1]);
     else if (strcmp(a, "--set-file") == 0) {
@@ -77,18 +80,19 @@ int ttb_cmd_run(int argc, char **argv) {
   ttb_model_handle h;
   ttb_error err;
   ttb_setlist sets = {0}, inputs = {0}, modes = {0};
+  ttb_cli_args margs = {0};
   int rc;
   if (ttb_cli_help(argc, argv, usage)) return 0;
   if (argc < 1) return ttb_cli_usage("%s", "usage: ttb run MODEL [options]");
   ttb_run_defaults(&o);
-  if ((rc = parse(argc - 1, argv + 1, &o, &sets, &inputs, &modes)) == 0) {
+  if ((rc = parse(argc - 1, argv + 1, &o, &sets, &inputs, &modes, &margs)) == 0) {
     o.sets = sets.items;
     o.nsets = sets.n;
     o.inputs = inputs.items;
     o.ninputs = inputs.n;
     o.modes = modes.items;
     o.nmodes = modes.n;
-    if (ttb_cli_open(argv[0], &h) != 0) {
+    if (ttb_cli_open_args(argv[0], &margs, &h) != 0) {
       rc = EXIT_FAILURE;
     } else {
       if (ttb_run(h.model, &o, &err) != 0) {

@@ -37,6 +37,7 @@ static const char usage[] =
     "                     the value of output POS at the extreme (e.g. daf:max_abs@x1_over_L);\n"
     "                     default: max_abs and rms of every output\n"
     "  --set NAME=VALUE   override a parameter at every point (repeatable)\n"
+  TTB_CLI_ARG_USAGE
   TTB_CLI_INPUT_USAGE
   "                     (the same profile at every point)\n"
   "  --irregularity SPECTRUM[,KEY=VALUE...]  random rails at every point, made from the\n"
@@ -78,6 +79,7 @@ typedef struct args {
   double t_end;
   ttb_integrate_opts integ;
   ttb_setlist sets, inputs;
+  ttb_cli_args margs; /* --arg */
 } args;
 
 static int push(const char ***list, int *n, const char *item) {
@@ -102,7 +104,8 @@ static int parse(int argc, char **argv, args *a) {
                                                     : "unexpected argument '%s'",
                            o);
     else if ((used = ttb_cli_integrate_option(o, argv[i + 1], &a->integ)) != 0 ||
-             (used = ttb_cli_input_option(o, argv[i + 1], &a->inputs, NULL)) != 0) {
+             (used = ttb_cli_input_option(o, argv[i + 1], &a->inputs, NULL)) != 0 ||
+             (used = ttb_cli_arg_option(o, argv[i + 1], &a->margs)) != 0) {
       if (used == TTB_EXIT_USAGE) return used;
       i++;
     } else {
@@ -254,7 +257,7 @@ int ttb_cmd_sweep(int argc, char **argv) {
   a.plot = 1;
   ttb_integrate_defaults(&a.integ);
   rc = parse(argc - 1, argv + 1, &a);
-  if (rc == 0 && (rc = ttb_cli_open(argv[0], &h)) != 0) rc = EXIT_FAILURE;
+  if (rc == 0 && (rc = ttb_cli_open_args(argv[0], &a.margs, &h)) != 0) rc = EXIT_FAILURE;
   else if (rc == 0) {
     rc = define(&a, h.model, &s);
     if (saved >= 0) dup2(saved, STDERR_FILENO), close(saved), saved = -1;
