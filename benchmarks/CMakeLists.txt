@@ -6,8 +6,7 @@ target_link_libraries(bench_modes PRIVATE ttb_app)
 add_executable(bench_implicit bench_implicit.c bench_train.c)
 target_link_libraries(bench_implicit PRIVATE ttb_app)
 target_compile_definitions(bench_implicit PRIVATE
-  "BENCH_SOURCE_MODELS=\"${CMAKE_SOURCE_DIR}/models\""
-  "BENCH_OUT=\"${CMAKE_CURRENT_BINARY_DIR}\"")
+  "BENCH_SOURCE_MODELS=\"${CMAKE_SOURCE_DIR}/models\"")
 add_executable(bench_plot bench_plot.c)
 target_link_libraries(bench_plot PRIVATE ttb_app ttb_models)
 

@@ -16,8 +16,8 @@
  * Cases: ttbi at its defaults (v = 0.1 v_cr, 13.8 s) and at v = v_cr
  * (1.4 s); ttbi with the Hertz contact 100 and 1000 times stiffer (towards
  * the rigid contact of ttbi_rigid); and trains over the paper's track and
- * bridge (models/ttbi_train.lua with its knobs set, bench_train.h, written
- * to BENCH_OUT and generated and cached on first use): one car with 16 sine
+ * bridge (models/ttbi_train.lua with its arguments CARS and MODES,
+ * bench_train.h, generated and cached on first use): one car with 16 sine
  * modes per track layer (the paper's system with more modes, 304 states),
  * the shipped 3 cars with 4 modes, and 8 cars with 16 modes (640 states) at
  * the defaults and with a 100 and 1000 times stiffer contact. The train's
@@ -39,9 +39,6 @@
 
 #ifndef BENCH_SOURCE_MODELS
 #define BENCH_SOURCE_MODELS "models"
-#endif
-#ifndef BENCH_OUT
-#define BENCH_OUT "."
 #endif
 
 #define OUT_DT 1e-3   /* output interval [s] */
@@ -175,8 +172,8 @@ static void bench(const bench_case *c) {
   result ref, best[3];
   const ttb_stepper_type *methods[3];
   double setting[3], explicit_best = INFINITY;
-  char path[4096];
-  int i, k;
+  ttb_model_arg args[2];
+  int i, k, nargs = 0;
   ttb_error_clear(&err);
   methods[0] = ttb_rk4, methods[1] = ttb_dopri5, methods[2] = ttb_bdf;
   snprintf(peak_names[0], sizeof peak_names[0], "%s_disp", c->car);
@@ -184,15 +181,14 @@ static void bench(const bench_case *c) {
   snprintf(peak_names[2], sizeof peak_names[2], "midspan_right");
   snprintf(peak_names[3], sizeof peak_names[3], "midspan_left");
   if (c->cars > 0) {
-    if (bench_train_variant(BENCH_SOURCE_MODELS, BENCH_OUT, c->cars, c->modes, path, sizeof path,
-                            &err)) {
+    if (bench_train_args(c->cars, c->modes, args, &err)) {
       printf("%s: %s\n", c->name, err.msg);
       return;
     }
-  } else {
-    snprintf(path, sizeof path, "%s", c->model);
+    nargs = 2;
   }
-  if (ttb_model_open(path, ttb_shipped_models, &h, &err)) {
+  if (ttb_model_open_args(c->cars > 0 ? BENCH_SOURCE_MODELS "/ttbi_train.lua" : c->model, args, nargs,
+                          ttb_shipped_models, &h, &err)) {
     printf("%s: %s\n", c->name, err.msg);
     return;
   }

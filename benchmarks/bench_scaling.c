@@ -4,8 +4,8 @@
  *
  * Models: the shipped models/ttbi_train.lua (the paper's track and bridge
  * under a train of coupled cars, bench_train.h) at 1, 2, 4 and 8 cars with
- * 4, 8 and 16 sine modes per track layer, written to a private folder. For
- * each, ttbgen generates and verifies it (--so), and the figures are:
+ * 4, 8 and 16 sine modes per track layer (its arguments CARS and MODES),
+ * generated into a private folder. For each, ttbgen generates and verifies it (--so), and the figures are:
  *   coordinates; operations per rhs (accelerations and rhs) and per jac_x,
  *   as ttbgen counts them; the emitted C (source and header, bytes); the
  *   wall time of every stage, the C compiler's share of verify, and the
@@ -105,27 +105,28 @@ static double time_rhs(const char *so, const char *name, ttb_error *err) {
 
 static int bench(const char *gen, const char *lib, const char *inc, const char *dir, int cars,
                  int modes, figures *f, ttb_error *err) {
-  char file[4096], out[4096], log_path[4200], name[64], so[4200], c_file[4200], h_file[4200];
-  char *argv[12], *log;
-  const char *temporaries[6] = {so, c_file, h_file, log_path, file, out};
+  const char *name = "ttbi_train";
+  char out[4096], log_path[4200], so[4200], c_file[4200], h_file[4200], given[2][200];
+  char *argv[16], *log;
+  const char *temporaries[5] = {so, c_file, h_file, log_path, out};
+  ttb_model_arg args[2];
   ttb_child child;
   struct stat st;
   double t0;
   int rc, i = 0;
   memset(f, 0, sizeof *f);
-  snprintf(name, sizeof name, "ttbi_train_%dx%d", cars, modes);
-  snprintf(out, sizeof out, "%s/%s", dir, name);
+  snprintf(out, sizeof out, "%s/%s_%dx%d", dir, name, cars, modes);
   snprintf(log_path, sizeof log_path, "%s.log", out);
   snprintf(c_file, sizeof c_file, "%s/%s.c", out, name);
   snprintf(h_file, sizeof h_file, "%s/%s.h", out, name);
   snprintf(so, sizeof so, "%s/%s.so", out, name);
-  snprintf(file, sizeof file, "%s/%s.lua", dir, name);
-  for (i = 0; i < 6; i++) ttb_cleanup_add(temporaries[i]);  /* should the benchmark be stopped */
-  if ((rc = bench_train_variant(BENCH_SOURCE_MODELS, dir, cars, modes, file, sizeof file, err)) ||
-      (rc = ttb_mkdirs(out, err)))
-    return rc;
+  for (i = 0; i < 5; i++) ttb_cleanup_add(temporaries[i]);  /* should the benchmark be stopped */
+  if ((rc = bench_train_args(cars, modes, args, err)) || (rc = ttb_mkdirs(out, err))) return rc;
+  for (i = 0; i < 2; i++) snprintf(given[i], sizeof given[i], "%.128s=%.31s", args[i].name, args[i].value);
   i = 0;
-  argv[i++] = (char *)gen, argv[i++] = file, argv[i++] = "--out", argv[i++] = out;
+  argv[i++] = (char *)gen, argv[i++] = BENCH_SOURCE_MODELS "/ttbi_train.lua";
+  argv[i++] = "--out", argv[i++] = out;
+  argv[i++] = "--arg", argv[i++] = given[0], argv[i++] = "--arg", argv[i++] = given[1];
   argv[i++] = "--so", argv[i++] = "--lib", argv[i++] = (char *)lib;
   argv[i++] = "--include", argv[i++] = (char *)inc, argv[i] = NULL;
   t0 = ttb_now();
@@ -143,8 +144,8 @@ static int bench(const char *gen, const char *lib, const char *inc, const char *
     if (isnan(f->ns_rhs)) rc = err->status;
   }
   free(log);
-  for (i = 0; i < 6; i++) {
-    if (i < 5) remove(temporaries[i]);
+  for (i = 0; i < 5; i++) {
+    if (i < 4) remove(temporaries[i]);
     else rmdir(temporaries[i]);
     ttb_cleanup_drop(temporaries[i]);
   }

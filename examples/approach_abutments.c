@@ -15,8 +15,8 @@
  * and the exit window [L - 2, L + 8] m, and the time the wheel is in the air
  * (P_1R = 0) over the run. Classical RK4 at dt = 1e-4 s from the static
  * equilibrium. Convergence: L_a = 10, 20, 30, 40 m at 24 modes, and 8, 16, 24
- * modes at L_a = 30 m (a copy of the model file per MODES, generated and
- * cached by ttbgen). The line's modes are sines over L_t = L + 2 L_a, so the
+ * modes at L_a = 30 m (the model file's argument MODES, each value generated
+ * and cached by ttb's registry). The line's modes are sines over L_t = L + 2 L_a, so the
  * shortest rail wavelength is 2 L_t / MODES: 9.2 m at 24 modes over 110 m,
  * against the 5.4 m of the rail's own deflection bowl on its foundation
  * (beta = 1.153 1/m, tests/bridges/approach_static.sh). The modes affordable
@@ -59,25 +59,14 @@ static const config cases[NCASE] = {
     {0, 4, 0},    {1, 24, 10}, {1, 24, 20}, {1, 24, 30}, {1, 24, 40}, {1, 8, 30}, {1, 16, 30},
 };
 
-/* A copy of the model file with `local MODES = n`, in dir; its path in out. */
-static int variant(const char *file, const char *dir, int modes, char *out, size_t size,
-                   ttb_error *err) {
-  char *text = ttb_read_text(file, 1L << 20, "the model file", err), *at;
-  ttb_atomic a;
-  int rc;
-  if (!text) return TTB_EIO;
-  if (!(at = strstr(text, "local MODES = "))) {
-    free(text);
-    return ttb_fail(err, TTB_EINVAL, "%s: no 'local MODES = ' line", file);
-  }
-  snprintf(out, size, "%s/ttbi_approach_%d.lua", dir, modes);
-  if ((rc = ttb_atomic_open(&a, out, err)) == 0) {
-    fprintf(a.fp, "%.*slocal MODES = %d%s", (int)(at - text), text, modes,
-            strchr(at, '\n') ? strchr(at, '\n') : "");
-    rc = ttb_atomic_commit(&a, err);
-  }
-  free(text);
-  return rc;
+/* Opens the approach model file with its argument MODES set to modes (ttb_registry.h:
+   generated and cached once per value). */
+static int open_approach(const char *file, int modes, ttb_model_handle *h, ttb_error *err) {
+  ttb_model_arg arg;
+  char text[64];
+  snprintf(text, sizeof text, "MODES=%d", modes);
+  if (ttb_model_arg_parse(text, &arg, err)) return TTB_EINVAL;
+  return ttb_model_open_args(file, &arg, 1, ttb_shipped_models, h, err);
 }
 
 /* One crossing of m at v_cr with L_a (approach models); its result. */
@@ -119,15 +108,12 @@ int main(int argc, char **argv) {
   result res[NCASE];
   ttb_error err;
   ttb_atomic a;
-  char path[4096], csv[4200];
+  char csv[4200];
   int c, rc = ttb_mkdirs(dir, &err);
   for (c = 0; c < NCASE && rc == 0; c++) {
     ttb_model_handle h;
-    if (cases[c].approach &&
-        (rc = variant(file, dir, cases[c].modes, path, sizeof path, &err)))
-      break;
-    if ((rc = ttb_model_open(cases[c].approach ? path : "ttbi_unilateral", ttb_shipped_models, &h,
-                             &err)))
+    if ((rc = cases[c].approach ? open_approach(file, cases[c].modes, &h, &err)
+                                : ttb_model_open("ttbi_unilateral", ttb_shipped_models, &h, &err)))
       break;
     rc = crossing(h.model, cases[c].approach, cases[c].L_a, &res[c], &err);
     ttb_model_close(&h);

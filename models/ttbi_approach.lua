@@ -21,7 +21,12 @@ local layout = require "ttb.ttbi_approach_layout"
 local beam = require "ttb.beam"
 local magnetic = require "ttb.magnetic"
 
-local MODES = 24 -- sine modes of every layer of each line (docs/bridges.md: convergence)
+-- sine modes of every layer of each line (docs/bridges.md: convergence);
+-- ttb run ttbi_approach --arg MODES=32
+local MODES = arg("MODES", 24, "sine modes of every layer of each line")
+if math.type(MODES) ~= "integer" or MODES < 1 or MODES > 256 then
+  fail("argument MODES: a whole number of modes from 1 to 256")
+end
 
 local p = ttbi.parameters()
 for name, value in pairs(layout.parameters()) do p[name] = value end

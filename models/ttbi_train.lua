@@ -3,9 +3,15 @@
 -- irregularity inputs zeta_R and zeta_L of ttbi.lua, zero unless given
 -- (docs/model.md "Train of several cars").
 --
--- Knobs (edit them here, or in a copy of this file):
-local CARS = 3   -- cars in the train, each the paper's car (24 coordinates)
-local MODES = 4  -- sine modes per track layer and side (the paper's 4)
+-- Arguments (ttb run ttbi_train --arg CARS=8 --arg MODES=16; ttb info lists them):
+local CARS = arg("CARS", 3, "cars in the train, each the paper's car (24 coordinates)")
+local MODES = arg("MODES", 4, "sine modes per track layer and side (the paper's 4)")
+if math.type(CARS) ~= "integer" or CARS < 1 or CARS > 64 then
+  fail("argument CARS: a whole number of cars from 1 to 64")
+end
+if math.type(MODES) ~= "integer" or MODES < 1 or MODES > 256 then
+  fail("argument MODES: a whole number of modes from 1 to 256")
+end
 --
 -- Coordinates: 24 per car (ttb.vehicle, prefix c<k>_: car body, two bogies,
 -- four wheelsets) and 8 MODES for the track and bridge (ttb.track, per side
