@@ -56,6 +56,10 @@ add_test(NAME cli_user_model_file
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
           $<TARGET_FILE:ttb> run ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 set_tests_properties(cli_user_model_file PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*variant.csv")
+# Structural arguments (arg()) through the command line: closed forms, the
+# cache's entries, the shipped ttbi_train generated with other arguments.
+add_test(NAME cli_args COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/args.sh $<TARGET_FILE:ttb>
+  ${CMAKE_CURRENT_BINARY_DIR}/cli_args)
 # a negative suspension stiffness: the body falls off the unstable equilibrium
 # at a step the modes allow, until the state is beyond 1e100
 add_test(NAME cli_blowup
