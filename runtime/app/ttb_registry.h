@@ -5,8 +5,9 @@
  * For FILE.lua the runtime hashes (ttb_hash.h) into the file's key: its name
  * and content, its real folder, every .lua file under the building-block
  * library (ttb_paths.h: $TTB_LIB, else share/ttb/models beside the program),
- * TTB_MODEL_ABI and the library's version, $TTB_PATH, the ttbgen executable
- * and the C compiler ($CC, else cc: name, real path, program). The generated
+ * TTB_MODEL_ABI and the library's version, $TTB_PATH, the ttbgen executable,
+ * the C compiler ($CC, else cc: name, real path, program) and the structural
+ * arguments given (NAME=VALUE, also given to ttbgen as --arg). The generated
  * code is kept in $XDG_CACHE_HOME/ttb/<key>/ (default ~/.cache/ttb/<key>/,
  * ttb_cache.h), made by `ttbgen FILE --out DIR --so --lib LIB --deps DEPS
  * --key KEY` ($TTB_GEN, else the ttbgen installed beside the program). The
