@@ -5,7 +5,7 @@
  * on every core, and the accuracy of the check's default tolerances (rtol
  * 1e-4, atol from the acceleration limit): its governing acceleration, dynamic
  * factor and deflection against a run at rtol 1e-8, atol 1e-14. Then the same
- * check with coupled vehicles (models/hslm_coupled/, generated into the cache
+ * check with coupled vehicles (models/hslm_coupled.lua, TRAIN = 1 .. 10, generated into the cache
  * first when missing; the generation is not timed) on every core, and its
  * governing values against the moving forces'. Prints figures; no test
  * depends on them.
@@ -61,14 +61,17 @@ static int coupled(ttb_bridge *b, const ttb_hslm_train *tr, const ttb_check_resu
   const ttb_model *models[TTB_HSLM_TRAINS];
   ttb_check_result r;
   ttb_error err;
-  char path[4096];
+  char path[4096], text[32];
+  ttb_model_arg train;
   int j, rc = 0;
   memset(h, 0, sizeof h);
   setenv("TTB_GEN", BENCH_TTBGEN, 0);
   setenv("TTB_LIB", BENCH_MODELS, 0);
   for (j = 0; rc == 0 && j < TTB_HSLM_TRAINS; j++) {
-    snprintf(path, sizeof path, "%s/hslm_coupled/hslm_coupled_a%d.lua", BENCH_MODELS, j + 1);
-    if ((rc = ttb_model_open(path, ttb_shipped_models, &h[j], &err)))
+    snprintf(path, sizeof path, "%s/hslm_coupled.lua", BENCH_MODELS);
+    snprintf(text, sizeof text, "TRAIN=%d", j + 1);
+    if ((rc = ttb_model_arg_parse(text, &train, &err)) ||
+        (rc = ttb_model_open_args(path, &train, 1, ttb_shipped_models, &h[j], &err)))
       fprintf(stderr, "bench_check: %s\n", err.msg);
     models[j] = h[j].model;
   }

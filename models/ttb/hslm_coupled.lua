@@ -1,6 +1,6 @@
 -- HSLM-A<j> as coupled vehicles over the span of `ttb check` (docs/check.md,
 -- `ttb check --vehicles coupled`), one model per train
--- (models/hslm_coupled/hslm_coupled_a<j>.lua call hslm_coupled.model(j)):
+-- (models/hslm_coupled.lua calls hslm_coupled.model(j), j its argument TRAIN):
 --   the span: ttb.hslm_span (modal coordinates q_1 .. q_5 of the deck, the
 --     modes in use on_i q_i, damping ratio zeta in every mode);
 --   the train: ttb.hslm_train (car bodies and bogies in bounce and pitch on

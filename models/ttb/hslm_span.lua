@@ -1,6 +1,6 @@
 -- The simply supported span of `ttb check` (docs/check.md), shared by the
 -- moving-force model (models/hslm_bridge.lua) and the coupled HSLM-A trains
--- (models/hslm_coupled/):
+-- (models/hslm_coupled.lua):
 --   coordinates: the deck's modal coordinates q_1 .. q_5 (ttb.beam: Euler-
 --   Bernoulli, sine modes, omega_i = (i pi / L)^2 sqrt(EI / mu)), every mode
 --   with the damping ratio zeta:

@@ -18,7 +18,7 @@
  *                  dynamic effect of the HSLM trains (EN 1991-2 6.4.6.5(3))
  *   resonance      v_i = n_0 D / i of each train, marked on the envelopes.
  * With coupled vehicles (b->coupled: one model per train,
- * models/hslm_coupled/) each train is its own sweep over the speeds, and the
+ * models/hslm_coupled.lua, argument TRAIN) each train is its own sweep over the speeds, and the
  * passengers' comfort is collected as well: for every car body k the peak
  * max |car<k>_acc| and Sperling's Wz of its record (ttb_sweep.h's sperling
  * statistic, ttb_sperling.h); per crossing the largest over the cars, judged
@@ -72,7 +72,7 @@ typedef struct ttb_check_result {
 } ttb_check_result;
 
 /* Runs the check of b against trains with models[0] (hslm_bridge, all trains) or,
-   when b->coupled, models[j] for train j (hslm_coupled_a<j+1>). */
+   when b->coupled, models[j] for train j (hslm_coupled with TRAIN = j + 1). */
 int ttb_check_run(const ttb_bridge *b, const ttb_hslm_train *trains,
                   const ttb_model *const *models, const ttb_check_opts *o, ttb_check_result *r,
                   ttb_error *err);

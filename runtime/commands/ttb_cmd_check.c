@@ -127,9 +127,11 @@ static void summary(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb
          r->coupled ? "coupled vehicles" : "moving forces", r->seconds, r->threads);
 }
 
-/* The models of the check: hslm_bridge, or the ten coupled trains of the library. */
+/* The models of the check: hslm_bridge, or the ten coupled trains of the
+   library's hslm_coupled.lua, its argument TRAIN = 1 .. 10. */
 static int open_models(int coupled, ttb_model_handle *h, const ttb_model **models) {
-  char lib[4096], path[4096];
+  char lib[4096], path[4096], train[32];
+  ttb_cli_args args;
   int j;
   if (!coupled) {
     if (ttb_cli_open("hslm_bridge", &h[0])) return -1;
@@ -137,9 +139,11 @@ static int open_models(int coupled, ttb_model_handle *h, const ttb_model **model
     return 0;
   }
   ttb_library_path(lib, sizeof lib);
+  if (ttb_pathf(path, "%s/hslm_coupled.lua", lib)) return -1;
   for (j = 0; j < TTB_HSLM_TRAINS; j++) {
-    if (ttb_pathf(path, "%s/hslm_coupled/hslm_coupled_a%d.lua", lib, j + 1) ||
-        ttb_cli_open(path, &h[j]))
+    args.n = 0;
+    snprintf(train, sizeof train, "TRAIN=%d", j + 1);
+    if (ttb_cli_arg_option("--arg", train, &args) != 1 || ttb_cli_open_args(path, &args, &h[j]))
       return -1;
     models[j] = h[j].model;
   }

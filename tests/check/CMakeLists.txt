@@ -22,8 +22,8 @@ add_test(NAME check_sperling_sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_sper
   $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/sperling)
 
 # The coupled HSLM-A1 train against the moving-force train as the vehicles'
-# masses go to zero (generates models/hslm_coupled/hslm_coupled_a1.lua into
-# its own cache).
+# masses go to zero (generates models/hslm_coupled.lua with TRAIN=1 into its
+# own cache).
 add_executable(test_hslm_coupled test_hslm_coupled.c)
 target_link_libraries(test_hslm_coupled PRIVATE ttb_app ttb_models)
 target_include_directories(test_hslm_coupled PRIVATE ${CMAKE_SOURCE_DIR}/tests)

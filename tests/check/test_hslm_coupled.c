@@ -1,6 +1,6 @@
 /*
- * test_hslm_coupled: the coupled HSLM-A1 train (models/hslm_coupled/
- * hslm_coupled_a1.lua, ttb.hslm_train) against the same train as moving forces
+ * test_hslm_coupled: the coupled HSLM-A1 train (models/hslm_coupled.lua with
+ * TRAIN=1, ttb.hslm_train) against the same train as moving forces
  * (the shipped hslm_bridge, train = 1) as the vehicles' masses go to zero.
  *
  * With mass_scale = eps every vehicle mass, inertia, stiffness and damping is
@@ -121,8 +121,10 @@ int main(void) {
   ttb_error err;
   bridge_case c = {20, 2.0e10, 15000, 0.015, 0};
   double n0 = 3.14159265358979323846 / (2 * c.L * c.L) * sqrt(c.EI / c.mu);
-  if (ttb_model_open(TTB_MODELS_DIR "/hslm_coupled/hslm_coupled_a1.lua", ttb_shipped_models, &h,
-                     &err)) {
+  ttb_model_arg train;
+  if (ttb_model_arg_parse("TRAIN=1", &train, &err) ||
+      ttb_model_open_args(TTB_MODELS_DIR "/hslm_coupled.lua", &train, 1, ttb_shipped_models, &h,
+                          &err)) {
     fprintf(stderr, "test_hslm_coupled: %s\n", err.msg);
     return 1;
   }
