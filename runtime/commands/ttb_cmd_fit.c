@@ -14,11 +14,13 @@
 
 static const char usage[] =
     "usage: ttb fit FIT.lua [--out DIR] [--threads N] [--check-gradient] [--quiet]\n"
+    "                       [--arg NAME=VALUE]...\n"
     "  fits the parameters named in FIT.lua (docs/fit.md describes the file) and writes\n"
     "  DIR/<fit>_fit.txt (name=value, for `ttb run MODEL $(sed 's/^/--set /' FILE | grep -v '#')`),\n"
     "  DIR/<fit>_residuals.csv and DIR/<fit>_fit.png (default DIR: out)\n"
     "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
     "                    at the start values, then stop\n"
+    TTB_CLI_ARG_USAGE
     "  A time history's columns must be in s and in its output's unit. When the runs at the\n"
     "  fitted values read an input beyond its profile, the report is printed, not written,\n"
     "  and the exit status is 1.\n"
@@ -49,7 +51,8 @@ static int check_gradient(const ttb_fit_problem *pb) {
 
 int ttb_cmd_fit(int argc, char **argv) {
   const char *file = NULL, *out_dir = "out";
-  int i, threads = -1, gradient = 0, quiet = 0, rc = 1;
+  int i, used, threads = -1, gradient = 0, quiet = 0, rc = 1;
+  ttb_cli_args margs = {0};
   ttb_fit_spec spec;
   ttb_fit_problem pb;
   ttb_fit_result res;
@@ -65,6 +68,10 @@ int ttb_cmd_fit(int argc, char **argv) {
       if (!(out_dir = ttb_cli_folder(argv[i], argv[i + 1]))) return TTB_EXIT_USAGE;
       i++;
     } else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = atoi(argv[++i]);
+    else if (i + 1 < argc && (used = ttb_cli_arg_option(argv[i], argv[i + 1], &margs)) != 0) {
+      if (used == TTB_EXIT_USAGE) return used;
+      i++;
+    }
     else if (argv[i][0] != '-' && !file) file = argv[i];
     else {
       fprintf(stderr, "ttb fit: unexpected argument '%s'\n%s", argv[i], usage);
@@ -82,7 +89,7 @@ int ttb_cmd_fit(int argc, char **argv) {
     ttb_fit_spec_free(&spec);
     return 1;
   }
-  if (ttb_model_open(spec.model, ttb_shipped_models, &h, &err)) {
+  if (ttb_model_open_args(spec.model, margs.v, margs.n, ttb_shipped_models, &h, &err)) {
     fprintf(stderr, "ttb: %s %s\n", spec.model_where, err.msg);
     ttb_fit_spec_free(&spec);
     return 1;
