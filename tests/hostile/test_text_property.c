@@ -46,7 +46,7 @@ static const int is_name[NFIELDS] = {[P1_NAME] = 1, [C_NAME] = 1, [I_NAME] = 1, 
 static const int line_of[NFIELDS] = {1, 1, 1, 1, 1, 2, 2, 2, 3, 3, 3, 6, 6, 7, 7};
 
 typedef struct {
-  char s[80];
+  char s[8192]; /* room for a whole path read back */
   size_t n; /* bytes, NULs included */
 } text;
 
@@ -58,7 +58,9 @@ static unsigned next(void) { /* xorshift64* */
 }
 
 static void append(text *t, const char *s, size_t n) {
+  test_checks++;
   if (t->n + n < sizeof t->s) memcpy(t->s + t->n, s, n), t->n += n;
+  else TEST_FAIL_("a text of %zu bytes does not fit the test's buffer", t->n + n);
 }
 
 /* Printable ASCII and bytes 0x80-0xff, with the pieces that once escaped. */
