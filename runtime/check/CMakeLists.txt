@@ -6,7 +6,7 @@
 find_library(CMARK_GFM cmark-gfm REQUIRED)
 find_library(CMARK_GFM_EXTENSIONS cmark-gfm-extensions REQUIRED)
 find_path(CMARK_GFM_INCLUDE cmark-gfm-core-extensions.h REQUIRED)
-add_library(ttb_check STATIC ttb_check_spec.c ttb_check.c ttb_check_report.c)
+add_library(ttb_check STATIC ttb_check_file.c ttb_check.c ttb_check_report.c)
 set_target_properties(ttb_check PROPERTIES C_EXTENSIONS OFF)
 target_include_directories(ttb_check PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMARK_GFM_INCLUDE})
 target_link_libraries(ttb_check PUBLIC ttb_app ttb_sandbox

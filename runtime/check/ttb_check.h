@@ -2,7 +2,7 @@
  * ttb_check.h: the EN 1991-2 dynamic check of a simply supported bridge
  * against the ten HSLM-A trains (docs/check.md).
  *
- * The bridge (ttb_check_spec.h) sets the shipped model hslm_bridge: span,
+ * The bridge (ttb_check_file.h) sets the shipped model hslm_bridge: span,
  * EI, mass, the damping ratio zeta = Table 6.6 + dzeta (6.13), and the modes
  * up to max(30 Hz, 1.5 n_0, n_3). One sweep (ttb_sweep.h, ttb_sweep_run.h)
  * runs every train (the model's parameter train) at every speed from the
@@ -27,7 +27,7 @@
 #ifndef TTB_CHECK_H
 #define TTB_CHECK_H
 
-#include "ttb_check_spec.h"
+#include "ttb_check_file.h"
 #include "ttb_integrate.h"
 #include "ttb_model.h"
 #include "ttb_status.h"

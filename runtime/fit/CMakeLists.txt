@@ -3,7 +3,7 @@
 find_package(Ceres REQUIRED)
 
 add_library(ttb_fit STATIC
-  ttb_fit_spec.c ttb_sens.c ttb_fit_problem.c ttb_fit_eval.c
+  ttb_fit_file.c ttb_sens.c ttb_fit_problem.c ttb_fit_eval.c
   ttb_lsq.cc ttb_fit.c ttb_fit_report.c)
 set_target_properties(ttb_fit PROPERTIES C_EXTENSIONS OFF)
 target_include_directories(ttb_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 
 #include "ttb_fit_eval.h"
 #include "ttb_fit_report.h"
-#include "ttb_fit_spec.h"
+#include "ttb_fit_file.h"
 #include "ttb_lsq.h"
 
 #define ZERO_COLUMN 1e-12 /* |J e_k| below this times the largest column: no effect */

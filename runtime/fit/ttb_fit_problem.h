@@ -11,7 +11,7 @@
 #ifndef TTB_FIT_PROBLEM_H
 #define TTB_FIT_PROBLEM_H
 
-#include "ttb_fit_spec.h"
+#include "ttb_fit_file.h"
 #include "ttb_integrate.h"
 #include "ttb_model.h"
 #include "ttb_profile.h"

@@ -15,7 +15,7 @@
 extern "C" { /* the runtime's headers have no C++ guards of their own */
 #endif
 
-#include "ttb_fit_spec.h"
+#include "ttb_fit_file.h"
 #include "ttb_status.h"
 
 /* r[0..m) at theta and, when J != NULL, J (row-major m x n). Returns 0 or a

@@ -83,7 +83,7 @@ struct ttb_stepper_type {
 };
 
 /* The crossings of the event functions (ttb_integrate.h) during one
-   integration, step by step (ttb_crossing.c): g0 at the step's start, g1 at
+   integration, step by step (ttb_events.c): g0 at the step's start, g1 at
    its end, when[i] the located time of function i's crossing in the step. */
 typedef struct ttb_crossings {
   const ttb_events *ev;

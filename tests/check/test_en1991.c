@@ -9,7 +9,7 @@
 #include <stdio.h>
 
 #include "test_util.h"
-#include "ttb_check_spec.h"
+#include "ttb_check_file.h"
 #include "ttb_en1991.h"
 
 static void damping(void) {

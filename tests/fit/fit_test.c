@@ -4,7 +4,7 @@
 #include <stdlib.h>
 
 #include "ttb_fit_eval.h"
-#include "ttb_fit_spec.h"
+#include "ttb_fit_file.h"
 #include "ttb_random.h"
 #include "ttb_shipped.h"
 

@@ -1,6 +1,6 @@
-/* ttb_fit_spec.c: reading a fit file in a Lua sandbox. */
+/* ttb_fit_file.c: reading a fit file in a Lua sandbox. */
 #define _POSIX_C_SOURCE 200809L
-#include "ttb_fit_spec.h"
+#include "ttb_fit_file.h"
 
 #include <lauxlib.h>
 #include <lua.h>
@@ -368,7 +368,7 @@ static int data_call(lua_State *L, int features) {
 static int l_data(lua_State *L) { return data_call(L, 0); }
 static int l_features(lua_State *L) { return data_call(L, 1); }
 
-/* curve { file, x =, y =, ... }: a features table with one quantity (ttb_fit_spec.h). */
+/* curve { file, x =, y =, ... }: a features table with one quantity (ttb_fit_file.h). */
 static int l_curve(lua_State *L) {
   static const char *const known[] = {"x", "y", "param", "scale", "output", "stat", "select",
                                        "weight", "set", "relative", "irregularity", NULL};

@@ -1,5 +1,5 @@
 /*
- * ttb_fit_spec.h: a fit description as read from FIT.lua, before it is
+ * ttb_fit_file.h: a fit description as read from FIT.lua, before it is
  * checked against a model.
  *
  * A fit file is Lua 5.4 run in the sandbox (ttb_sandbox.h: no os, io, require, load);
@@ -47,8 +47,8 @@
  * its value in column y; other columns named like parameters set them, the
  * rest are ignored.
  */
-#ifndef TTB_FIT_SPEC_H
-#define TTB_FIT_SPEC_H
+#ifndef TTB_FIT_FILE_H
+#define TTB_FIT_FILE_H
 
 #include "ttb_rails.h"
 #include "ttb_status.h"

@@ -1,5 +1,5 @@
 /*
- * ttb_crossing.c: locating the zero crossings of event functions inside a
+ * ttb_events.c: locating the zero crossings of event functions inside a
  * step, on the stepper's interpolant g(tau), by the Illinois variant of
  * regula falsi (as CVODE's root finder): the secant point of the bracket
  * [a, b] (g(a), g(b) on either side of the switch between g > 0 and

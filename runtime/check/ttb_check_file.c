@@ -1,6 +1,6 @@
-/* ttb_check_spec.c: bridge files and the HSLM-A table, read in the sandbox. */
+/* ttb_check_file.c: bridge files and the HSLM-A table, read in the sandbox. */
 #define _POSIX_C_SOURCE 200809L
-#include "ttb_check_spec.h"
+#include "ttb_check_file.h"
 
 #include <lauxlib.h>
 #include <lua.h>

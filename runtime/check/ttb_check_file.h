@@ -1,5 +1,5 @@
 /*
- * ttb_check_spec.h: the description files of `ttb check`, read through the
+ * ttb_check_file.h: the description files of `ttb check`, read through the
  * one sandbox (ttb_sandbox.h): a bridge file, and the HSLM-A trains of the
  * block library (models/ttb/hslm.lua, the same file the models load).
  *
@@ -22,8 +22,8 @@
  * A missing, unknown, non-finite or non-physical value stops the reading with
  * the file and the line of the bridge call.
  */
-#ifndef TTB_CHECK_SPEC_H
-#define TTB_CHECK_SPEC_H
+#ifndef TTB_CHECK_FILE_H
+#define TTB_CHECK_FILE_H
 
 #include "ttb_en1991.h"
 #include "ttb_status.h"
