@@ -49,7 +49,7 @@ set(TTB_SHIPPED_MODELS three_mass moving_force pendulum_cart two_mass_chain prof
   ttbi_unilateral hertz_drop modal_crossing
   hslm_bridge ttbi_train)
 
-# The build tree is laid out as an installed tree (runtime/app/ttb_paths.h):
+# The build tree is laid out as an installed tree (runtime/os/ttb_paths.h):
 # bin/ttb and bin/ttbgen beside share/ttb/models and include/ttb.
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/ttb ${CMAKE_BINARY_DIR}/include)
 file(CREATE_LINK ${CMAKE_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/share/ttb/models SYMBOLIC)

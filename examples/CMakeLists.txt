@@ -6,7 +6,7 @@ find_package(Threads REQUIRED)
 add_library(ttb_study STATIC study.c published.c)
 set_target_properties(ttb_study PROPERTIES C_EXTENSIONS OFF)
 target_include_directories(ttb_study PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ttb_study PUBLIC ttb_app)
+target_link_libraries(ttb_study PUBLIC ttb_app ttb_plot)
 
 # ttb_example(NAME [TEST T] FILE...): the program NAME from NAME.c with the
 # shipped models, and its test example_T (T defaults to NAME): run into a fresh
@@ -36,7 +36,7 @@ add_library(ttbi_sweep STATIC ttbi_sweep.c ttbi_speed.c)
 set_target_properties(ttbi_sweep PROPERTIES C_EXTENSIONS OFF)
 target_include_directories(ttbi_sweep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_SOURCE_DIR}/generated)
-target_link_libraries(ttbi_sweep PUBLIC ttb_study ttb_models)
+target_link_libraries(ttbi_sweep PUBLIC ttb_study ttb_sweep ttb_models)
 target_compile_definitions(ttbi_sweep PRIVATE
   "PUBLISHED_CSV=\"${CMAKE_CURRENT_SOURCE_DIR}/data/published-responses.csv\"")
 

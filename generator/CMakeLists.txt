@@ -1,10 +1,10 @@
 # ttbgen: the model compiler (C++17, GiNaC, embedded Lua 5.4 in the project's
 # sandbox). It is built into bin/ beside ttb, as it is installed: it finds the
-# block library and the headers relative to itself (runtime/app/ttb_paths.h).
+# block library and the headers relative to itself (runtime/os/ttb_paths.h).
 add_library(ttbgen_core STATIC
   functions.cpp symbols.cpp lua_frontend.cpp blame.cpp watchdog.cpp lagrange.cpp dag.cpp derivative.cpp statements.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp)
 target_include_directories(ttbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb_app
+target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb_os
   ${CMAKE_DL_LIBS})
 
 # The generator's identity for the source hash of every emitted file: a change

@@ -1,14 +1,20 @@
 # The runtime in layers (docs/architecture.md):
 #   lib/       libttb: the numerical library (no process is started)
 #   sandbox/   ttb_sandbox: the one Lua sandbox of every description file
-#   app/       ttb_app: the generate-compile-cache-load registry, gnuplot plots,
-#              the run job and what the commands share
+#   os/        ttb_os: program paths, child processes, signals, block files
+#   plot/      ttb_plot: gnuplot plots, figures and spectra
+#   sweep/     ttb_sweep: the sweep engine (threads, MPI ranks, Monte Carlo)
+#   app/       ttb_app: the generate-compile-cache-load registry, the run job
+#              and what the commands share
 #   fit/       ttb_fit: the fitter (Ceres)
 #   check/     ttb_check: the EN 1991-2 dynamic check of a bridge (HSLM-A)
 #   commands/  the ttb program, one file per command
 # and ttb_models: the shipped models' generated code with their list.
 add_subdirectory(lib)
 add_subdirectory(sandbox)
+add_subdirectory(os)
+add_subdirectory(plot)
+add_subdirectory(sweep)
 
 # The shipped models: every name in TTB_SHIPPED_MODELS whose generated/<name>.c
 # exists. Adding a generated file re-runs the configuration.

@@ -1,7 +1,7 @@
 # Tests of the fitter (ttb fit): sensitivities against finite differences of
 # whole runs, recovery of known parameters, identifiability, bad input.
 add_library(ttb_fit_test STATIC fit_test.c)
-target_link_libraries(ttb_fit_test PUBLIC ttb_fit)
+target_link_libraries(ttb_fit_test PUBLIC ttb_fit ttb_app ttb_sweep)
 target_include_directories(ttb_fit_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
 
 foreach(name sens recover identify curve input)

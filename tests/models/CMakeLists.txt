@@ -1,7 +1,7 @@
 # Tests of the shipped generated models against closed forms, hand-written
 # equations, second methods and conservation laws.
 add_library(ttb_simulate STATIC simulate.c fryba.c)
-target_link_libraries(ttb_simulate PUBLIC ttb_app)
+target_link_libraries(ttb_simulate PUBLIC ttb_app ttb_sweep)
 target_include_directories(ttb_simulate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..
   ${CMAKE_SOURCE_DIR}/generated)
 

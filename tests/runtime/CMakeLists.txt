@@ -2,7 +2,7 @@
 
 add_library(ttb_test_models STATIC test_models.c test_instance.c)
 set_target_properties(ttb_test_models PROPERTIES C_EXTENSIONS OFF)
-target_link_libraries(ttb_test_models PUBLIC ttb_app)
+target_link_libraries(ttb_test_models PUBLIC ttb_app ttb_plot ttb_sweep)
 target_include_directories(ttb_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 set(TTB_INCLUDE_DIR "${CMAKE_SOURCE_DIR}/include/ttb")

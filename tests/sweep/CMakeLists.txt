@@ -38,7 +38,7 @@ add_test(NAME sweep_montecarlo_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_m
 
 # The Monte Carlo over seeds against closed forms: sample statistics, the
 # groups, the rail at a point, a linear model's mean-square response.
-c_test(sweep_montecarlo test_montecarlo ttb_app)
+c_test(sweep_montecarlo test_montecarlo "ttb_sweep;ttb_models")
 
 # Each bad input: a message naming what is wrong, a non-zero exit, no crash.
 set(expect_failure ${CMAKE_SOURCE_DIR}/tests/expect_failure.sh)
