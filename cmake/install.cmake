@@ -3,7 +3,7 @@
 #   share/ttb/models                 the building-block library and the shipped models' files
 #   include/ttb                      libttb's headers (include/ttb/models: the shipped models')
 #   lib/libttb.a ...                 libttb, ttb_models (the shipped models), ttb_app and
-#                                    the ttb_os and ttb_plot it links
+#                                    the ttb_registry, ttb_os and ttb_plot it links
 #   lib/pkgconfig/ttb.pc             pkg-config --cflags --libs ttb
 #   lib/cmake/ttb/ttbConfig.cmake    find_package(ttb): ttb::ttb, ttb::models, ttb::app
 include(GNUInstallDirs)
@@ -18,13 +18,14 @@ install(FILES runtime/app/ttb_registry.h runtime/os/ttb_paths.h runtime/plot/ttb
   runtime/plot/ttb_figure.h runtime/app/ttb_run.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ttb)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ttb/models
   FILES_MATCHING PATTERN "*.h")
-install(TARGETS libttb ttb_models ttb_os ttb_plot ttb_app EXPORT ttbTargets
+install(TARGETS libttb ttb_models ttb_os ttb_plot ttb_registry ttb_app EXPORT ttbTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT ttbTargets NAMESPACE ttb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ttb)
 set_target_properties(libttb PROPERTIES EXPORT_NAME ttb)
 set_target_properties(ttb_models PROPERTIES EXPORT_NAME models)
 set_target_properties(ttb_os PROPERTIES EXPORT_NAME os)
 set_target_properties(ttb_plot PROPERTIES EXPORT_NAME plot)
+set_target_properties(ttb_registry PROPERTIES EXPORT_NAME registry)
 set_target_properties(ttb_app PROPERTIES EXPORT_NAME app)
 
 string(REPLACE ";" " " TTB_SUNDIALS_COMPONENTS_LIST "${TTB_SUNDIALS_COMPONENTS}")
