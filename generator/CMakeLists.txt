@@ -4,7 +4,7 @@
 add_library(ttbgen_core STATIC
   functions.cpp symbols.cpp lua_frontend.cpp blame.cpp watchdog.cpp lagrange.cpp dag.cpp derivative.cpp statements.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp)
 target_include_directories(ttbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb_os
+target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb_os ttb_registry
   ${CMAKE_DL_LIBS})
 
 # The generator's identity for the source hash of every emitted file: a change
