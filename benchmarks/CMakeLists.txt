@@ -26,6 +26,6 @@ target_link_libraries(bench_irregular PRIVATE ttb_app ttb_models)
 target_include_directories(bench_irregular PRIVATE ${CMAKE_SOURCE_DIR}/generated)
 
 add_executable(bench_scaling bench_scaling.c bench_train.c)
-target_link_libraries(bench_scaling PRIVATE ttb_app ${CMAKE_DL_LIBS})
+target_link_libraries(bench_scaling PRIVATE ttb_registry ${CMAKE_DL_LIBS})
 target_compile_definitions(bench_scaling PRIVATE
   "BENCH_SOURCE_MODELS=\"${CMAKE_SOURCE_DIR}/models\"")
