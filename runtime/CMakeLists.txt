@@ -4,8 +4,8 @@
 #   os/        ttb_os: program paths, child processes, signals, block files
 #   plot/      ttb_plot: gnuplot plots, figures and spectra
 #   sweep/     ttb_sweep: the sweep engine (threads, MPI ranks, Monte Carlo)
-#   app/       ttb_app: the generate-compile-cache-load registry, the run job
-#              and what the commands share
+#   app/       ttb_registry: the generate-compile-cache-load registry, and over
+#              it ttb_app: the run job and what the commands share
 #   fit/       ttb_fit: the fitter (Ceres)
 #   check/     ttb_check: the EN 1991-2 dynamic check of a bridge (HSLM-A)
 #   commands/  the ttb program, one file per command
