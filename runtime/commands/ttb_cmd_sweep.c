@@ -68,7 +68,7 @@ static const char usage[] =
     "  --no-plot          no PNG files\n"
     "  --yes              run a grid of more than 10000 points\n"
     "  mpirun -n K ttb sweep ... shares the points among K ranks (rank 0 writes); on a\n"
-    "  cluster: mpirun --hostfile HOSTS -n K ttb sweep ... (see the README); every rank\n"
+    "  cluster: mpirun --hostfile HOSTS -n K ttb sweep ... (docs/sweep.md); every rank\n"
     "  must be given the same sweep (checked before any point runs)\n";
 
 typedef struct args {
