@@ -268,9 +268,21 @@ static int between(const char *doc, const char *open, const char *close, int htm
   return 1;
 }
 
+/* The end of a trial through ttb: nothing ran (no PWNED in its folder), and
+   a failure since `failures` says which trial, to reproduce it. */
+static void trial_end(const char *dir, const char *kind, unsigned seed, int controls,
+                      const char *log, int failures) {
+  char path[4200];
+  snprintf(path, sizeof path, "%s/PWNED", dir);
+  CHECK(access(path, F_OK) != 0);
+  if (test_failures != failures)
+    fprintf(stderr, "test_text_property: %s seed %u (%s) failed; log %s\n", kind, seed,
+            controls ? "to be refused" : "to be accepted", log);
+}
+
 static void bridge_trial(const char *root, const char *ttb, unsigned seed) {
   text name, got;
-  char dir[4096], path[4300], out[4200], log[4200], doc[1 << 16], heading[160];
+  char dir[4096], path[4300], out[4200], log[4200], doc[1 << 16];
   char *argv[] = {(char *)ttb, "check", path, "--out", out, NULL};
   int controls, rc, failures = test_failures;
   FILE *fp;
@@ -302,16 +314,12 @@ static void bridge_trial(const char *root, const char *ttb, unsigned seed) {
           !memcmp(got.s, name.s, name.n));
     snprintf(path, sizeof path, "%s/b_check.md", out);
     slurp(path, doc, sizeof doc);
-    snprintf(heading, sizeof heading, "# Dynamic check: ");
-    CHECK(between(doc, heading, "\n", 0, &got) && got.n == name.n && !memcmp(got.s, name.s, name.n));
+    CHECK(between(doc, "# Dynamic check: ", "\n", 0, &got) && got.n == name.n &&
+          !memcmp(got.s, name.s, name.n));
     snprintf(path, sizeof path, "%s/b_check_acc.png", out);
     CHECK(access(path, F_OK) == 0);
   }
-  snprintf(path, sizeof path, "%s/PWNED", dir);
-  CHECK(access(path, F_OK) != 0);
-  if (test_failures != failures)
-    fprintf(stderr, "test_text_property: bridge seed %u (%s) failed; log %s\n", seed,
-            controls ? "to be refused" : "to be accepted", log);
+  trial_end(dir, "bridge", seed, controls, log, failures);
 }
 
 /* The first field of the second line of csv (a header, then rows), its
@@ -380,11 +388,7 @@ static void fit_trial(const char *root, const char *ttb, const char *data, unsig
     snprintf(path, sizeof path, "%s/f_fit.png", out);
     CHECK(access(path, F_OK) == 0);
   }
-  snprintf(path, sizeof path, "%s/PWNED", dir);
-  CHECK(access(path, F_OK) != 0);
-  if (test_failures != failures)
-    fprintf(stderr, "test_text_property: fit seed %u (%s) failed; log %s\n", seed,
-            controls ? "to be refused" : "to be accepted", log);
+  trial_end(dir, "fit", seed, controls, log, failures);
 }
 
 int main(int argc, char **argv) {
