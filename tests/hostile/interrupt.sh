@@ -9,14 +9,22 @@ rm -rf "$tmp" && mkdir -p "$tmp" || exit 1
 (cd "$tmp/out" && md5sum three_mass.csv three_mass_summary.csv three_mass.png) > "$tmp/before"
 for sig in TERM INT; do
   for delay in 0.3 0.8 1.5; do
-    "$ttb" run three_mass --method rk4 --dt 1e-5 --out-dt 1e-5 --out "$tmp/out" >/dev/null 2>&1 &
-    pid=$!
-    sleep "$delay"
-    kill -"$sig" "$pid" 2>/dev/null
-    wait "$pid"
-    status=$?
+    # A run at the default speed (5 m/s) lasts about 1.5 s on this machine: the
+    # later signals come while it writes. On a faster machine it may be over
+    # before the signal; then slower crossings (a longer run) are tried.
+    for v in 5 2.5 1.25 0.6; do
+      "$ttb" run three_mass --method rk4 --dt 1e-5 --out-dt 1e-5 --set v=$v --out "$tmp/out" \
+        >/dev/null 2>&1 &
+      pid=$!
+      sleep "$delay"
+      kill -"$sig" "$pid" 2>/dev/null
+      wait "$pid"
+      status=$?
+      [ "$status" -eq 0 ] || break
+      (cd "$tmp/out" && md5sum three_mass.csv three_mass_summary.csv three_mass.png) > "$tmp/before"
+    done
     if [ "$status" -eq 0 ]; then
-      echo "interrupt.sh: the run finished before SIG$sig at $delay s; measure with a slower run"
+      echo "interrupt.sh: every run finished before SIG$sig at $delay s; measure with a slower run"
       fails=$((fails + 1))
       continue
     fi
