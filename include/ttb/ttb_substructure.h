@@ -1,0 +1,181 @@
+/*
+ * ttb_substructure.h: linear substructures held as sparse data: a track of
+ * finite elements (rail on discrete pads, sleepers, ballast, subgrade, over
+ * any number of bridges) or a beam of finite elements (a bridge), assembled
+ * at run time from numbers and applied by sparse kernels. The generated code
+ * of a model holds the vehicle, the couplings and the nonlinear parts only;
+ * its size does not depend on the substructure's.
+ *
+ * A substructure with n degrees of freedom u obeys
+ *     M u'' + C u' + K u = f_g + r(t),
+ * M diagonal (lumped: HRZ for the Hermite elements, mu l / 2 on each w and
+ * mu l^3 / 78 on each theta; point masses as they are), K and C sparse with
+ * one pattern (C = a M + b K per component, Rayleigh, plus the discrete
+ * dampers parallel to their springs), f_g = -g M e_w its weight (e_w: 1 on
+ * every vertical DOF), r the forces of the rest of the model on it: point
+ * forces f at positions x on one of its lines, spread by the shape
+ * functions, r += f N^(order)(x).
+ *
+ * Lines: positions x along which the model reads the substructure's
+ * deflection w(x) (and its slope, curvature: order 1, 2) at a moving or
+ * fixed point. A track's line 0 is its rail, lines 1 .. nbridge the bridge
+ * decks; a beam's line 0 is the beam. Off a line's ends w = 0.
+ *
+ * Layout (all numbers, fixed when the model is generated: its DOF count and
+ * patterns are then known): the rail runs over [x_a, x_b] in Hermite cubic
+ * Euler-Bernoulli elements, rail_per_bay elements per sleeper bay, sleepers at
+ * x_a + sleeper_offset + j l_s while inside [x_a, x_b]; each sleeper
+ * is a point mass m_s on a rail pad (k_p, c_p) under the rail node there;
+ * under each sleeper the ballast: a point mass m_b on the sleeper's ballast
+ * spring (k_b, c_b), on the subgrade (k_f, c_f) to the ground, and tied to
+ * its neighbours by the shear spring (k_w, c_w) (Zhai's ballast model; k_w =
+ * 0 leaves them apart). Over a bridge deck [from, to] (supports at both ends
+ * and at inner[]), the sleepers sit instead on the deck as its layout says:
+ *   TTB_DECK_BED:    sleeper - (k_b, c_b) - ballast m_b - (k_d, c_d) - deck
+ *   TTB_DECK_SPRING: sleeper - (k_b, c_b) - deck   (no ballast mass)
+ *   TTB_DECK_LUMPED: sleeper - (k_b, c_b) - deck, the ballast mass m_b
+ *                    lumped on the deck node under the sleeper
+ * the deck itself Hermite elements (EI, mu per length, Rayleigh a, b) with a
+ * node under every sleeper and at every support, pinned at its supports.
+ * Rail ends: free, pinned (w = 0) or fixed (w = theta = 0).
+ * A beam: [x_a, x_b] over supports at x_a, inner[], x_b (pinned), elements
+ * per span, EI, mu, Rayleigh a, b.
+ *
+ * DOF order: the rail's (w, theta) node by node, then sleepers, ballast, then
+ * each deck's (w, theta) node by node (a beam: its nodes only). Held DOFs
+ * (pinned or fixed) are not unknowns.
+ *
+ * Thread safety: a ttb_sub is read only after ttb_sub_new; every kernel may
+ * run concurrently on one ttb_sub with different work arrays.
+ */
+#ifndef TTB_SUBSTRUCTURE_H
+#define TTB_SUBSTRUCTURE_H
+
+#include <stddef.h>
+
+#include "ttb_model.h"
+#include "ttb_status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define TTB_SUB_MAX_BRIDGES 8
+#define TTB_SUB_MAX_INNER 16 /* inner supports of one deck or beam */
+
+typedef enum ttb_sub_kind { TTB_SUB_TRACK = 1, TTB_SUB_BEAM = 2 } ttb_sub_kind;
+typedef enum ttb_rail_end { TTB_END_FREE = 0, TTB_END_PINNED = 1, TTB_END_FIXED = 2 } ttb_rail_end;
+typedef enum ttb_deck_layout {
+  TTB_DECK_BED = 0,
+  TTB_DECK_SPRING = 1,
+  TTB_DECK_LUMPED = 2
+} ttb_deck_layout;
+
+typedef struct ttb_sub_deck {
+  double from, to;                  /* deck ends [m], supports there */
+  int ninner;                       /* inner supports (a continuous deck) */
+  double inner[TTB_SUB_MAX_INNER];  /* their positions, increasing, inside (from, to) */
+  ttb_deck_layout layout;
+} ttb_sub_deck;
+
+/* The layout: numbers only (generation time). */
+typedef struct ttb_sub_spec {
+  ttb_sub_kind kind;
+  double x_a, x_b;        /* the line [m] */
+  /* track */
+  double l_s;             /* sleeper spacing [m] */
+  double sleeper_offset;  /* first sleeper at x_a + sleeper_offset, 0 <= offset < l_s */
+  int rail_per_bay;       /* rail elements per sleeper bay, >= 1 */
+  ttb_rail_end ends;      /* both rail ends */
+  int ndeck;              /* bridges under the track, 0 .. TTB_SUB_MAX_BRIDGES */
+  ttb_sub_deck deck[TTB_SUB_MAX_BRIDGES];
+  /* beam */
+  int elements;           /* per span */
+  int ninner;
+  double inner[TTB_SUB_MAX_INNER];
+} ttb_sub_spec;
+
+/* The properties: parameter values, per parameter set (run time). */
+typedef struct ttb_sub_deck_props {
+  double EI, mu;          /* [N m^2], [kg/m] */
+  double a, b;            /* Rayleigh: C = a M + b K of the deck [1/s], [s] */
+  double k_d, c_d;        /* ballast to deck (TTB_DECK_BED), per sleeper [N/m], [N s/m] */
+} ttb_sub_deck_props;
+
+typedef struct ttb_sub_props {
+  double g;               /* gravity [m/s^2] (0: no weight) */
+  /* track: rail per length, the rest per sleeper (per rail seat) */
+  double EI, mu;          /* rail; a beam: the beam */
+  double a, b;            /* Rayleigh of the rail (a beam: of the beam) */
+  double k_p, c_p;        /* rail pad */
+  double m_s;             /* sleeper */
+  double k_b, c_b;        /* sleeper to ballast (to the deck: SPRING, LUMPED) */
+  double m_b;             /* ballast */
+  double k_f, c_f;        /* ballast to subgrade */
+  double k_w, c_w;        /* ballast shear between neighbours */
+  ttb_sub_deck_props deck[TTB_SUB_MAX_BRIDGES];
+} ttb_sub_props;
+
+typedef struct ttb_sub ttb_sub;
+
+/* The layout of s: nodes, DOFs, the pattern of K and C. TTB_EINVAL naming
+   the item for a layout that is not one (ends not increasing, a deck outside
+   the line or overlapping another, no sleeper, over 2 000 000 DOFs, ...);
+   TTB_ENOMEM. */
+ttb_sub *ttb_sub_new(const ttb_sub_spec *s, ttb_error *err);
+void ttb_sub_free(ttb_sub *sub);
+
+int ttb_sub_ndof(const ttb_sub *sub);
+int ttb_sub_nlines(const ttb_sub *sub);
+/* The pattern of K and C, n x n, rows ascending in each column, the diagonal
+   always present. */
+const ttb_sparsity *ttb_sub_pattern(const ttb_sub *sub);
+/* Name of DOF i ("rail_w_12", "rail_theta_12", "sleeper_3", "ballast_3",
+   "deck1_w_4", ...) into buf. */
+const char *ttb_sub_dof_name(const ttb_sub *sub, int i, char *buf, size_t size);
+/* Its unit: "m" or "rad". */
+const char *ttb_sub_dof_unit(const ttb_sub *sub, int i);
+/* 1 for a vertical displacement (weight acts on it), 0 for a rotation. */
+int ttb_sub_dof_vertical(const ttb_sub *sub, int i);
+/* Line l's ends [m]. */
+void ttb_sub_line_range(const ttb_sub *sub, int l, double *from, double *to);
+
+/* Doubles of assembled values (ttb_sub_assemble) in the work array:
+   [ Minv (n) | K (nnz) | C (nnz) | f_g (n) | Minv K (nnz) | Minv C (nnz) ]. */
+long ttb_sub_nwork(const ttb_sub *sub);
+typedef enum ttb_sub_block {
+  TTB_SUB_MINV, TTB_SUB_K, TTB_SUB_C, TTB_SUB_FG, TTB_SUB_MINVK, TTB_SUB_MINVC
+} ttb_sub_block;
+long ttb_sub_w_offset(const ttb_sub *sub, ttb_sub_block b);
+
+/* Fills w (ttb_sub_nwork doubles) from pr. Returns 1 + i for the first DOF
+   i whose mass is not positive (a negative or zero mass or inertia), 0
+   otherwise; -1 for a property that is not finite or a stiffness or
+   damping that is negative (ttb_sub_check names it). */
+int ttb_sub_assemble(const ttb_sub *sub, const ttb_sub_props *pr, double *w);
+/* TTB_EINVAL naming the property of pr that ttb_sub_assemble refuses. */
+int ttb_sub_check(const ttb_sub *sub, const ttb_sub_props *pr, ttb_error *err);
+
+/* The element of line l under x: up to 4 DOF indices (-1 for a held DOF)
+   and the values of the order-th derivative of their shape functions at x;
+   returns the number of DOFs (4), 0 off the line. Binary search over the
+   line's nodes. */
+int ttb_sub_shape(const ttb_sub *sub, int l, int order, double x, int dof[4], double N[4]);
+/* sum_i N_i^(order)(x) u[dof_i]: the line's deflection (order 0), slope
+   (1) or curvature (2) at x for the DOF values u (displacements, their
+   velocities or accelerations); 0 off the line. */
+double ttb_sub_field(const ttb_sub *sub, int l, int order, double x, const double *u);
+/* r[dof_i] += f N_i^(order)(x): a point force (order 0) or moment (1). */
+void ttb_sub_spread(const ttb_sub *sub, int l, int order, double x, double f, double *r);
+
+/* udd = Minv (r + f_g - K u - C ud) (r may be NULL: no forces). */
+void ttb_sub_accel(const ttb_sub *sub, const double *w, const double *u, const double *ud,
+                   const double *r, double *udd);
+/* g = K u - f_g - r: the static residual (r may be NULL). */
+void ttb_sub_static(const ttb_sub *sub, const double *w, const double *u, const double *r,
+                    double *g);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
