@@ -15,7 +15,8 @@ add_library(libttb STATIC
   ttb_integrate.c ttb_events.c ttb_rk4.c ttb_dopri5.c ttb_bdf.c
   ttb_dense.c ttb_band.c ttb_static.c ttb_modes.c
   ttb_history.c ttb_decimate.c ttb_recorder.c ttb_event_log.c ttb_summary.c ttb_fs.c ttb_fileset.c ttb_csv.c ttb_table.c
-  ttb_en1991.c ttb_sperling.c ttb_comfort.c ttb_sample.c ttb_number.c)
+  ttb_en1991.c ttb_sperling.c ttb_comfort.c ttb_sample.c ttb_number.c
+  ttb_sub_spec.c ttb_sub_layout.c ttb_sub_pattern.c ttb_sub_assemble.c ttb_sub_kernels.c)
 set_target_properties(libttb PROPERTIES OUTPUT_NAME ttb C_EXTENSIONS OFF)
 target_include_directories(libttb PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/ttb> $<INSTALL_INTERFACE:include/ttb>

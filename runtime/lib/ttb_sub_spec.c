@@ -1,0 +1,148 @@
+/*
+ * ttb_sub_spec.c: a substructure's layout checked before it is built
+ * (ttb_sub_data.h), and where a track's sleepers lie.
+ *
+ * Sleeper j lies at p_j = x_a + sleeper_offset + j l_s for j = 0, 1, ...
+ * while p_j <= x_b; a position within TTB_SUB_SNAP l_s of x_b is x_b (the
+ * sum of many spacings rounds), so that no rail element comes out a
+ * rounding error long. The DOFs are bounded before anything is allocated:
+ * a track has at least 2 per rail node less its 4 held ends, its rail
+ * elements being (sleepers - 1) rail_per_bay plus the end pieces', each
+ * ceil(length / (l_s / rail_per_bay)); a beam has 2 per node less its
+ * supports, nodes = spans x elements + 1.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "ttb_sub_data.h"
+
+static double sleeper_at(const ttb_sub_spec *s, int j) {
+  return s->x_a + s->sleeper_offset + j * s->l_s;
+}
+
+int ttb_sub_sleepers(const ttb_sub_spec *s, double *p) {
+  const double tol = TTB_SUB_SNAP * s->l_s;
+  int j;
+  for (j = 0;; j++) {
+    double x = sleeper_at(s, j);
+    if (x > s->x_b + tol) return j;
+    if (p) p[j] = fabs(x - s->x_b) <= tol ? s->x_b : x;
+  }
+}
+
+int ttb_sub_piece(const ttb_sub_spec *s, double len) {
+  double m = ceil(len / (s->l_s / s->rail_per_bay) - TTB_SUB_SNAP);
+  return m > 0 ? (int)m : 0;
+}
+
+static int finite2(double a, double b) { return isfinite(a) && isfinite(b); }
+
+static int too_many(ttb_error *err, double n) {
+  return ttb_fail(err, TTB_EINVAL, "substructure: %.0f DOFs, more than %d: fewer elements or a "
+                  "shorter line", n, TTB_SUB_MAX_DOF);
+}
+
+/* Supports of deck or beam `what` (its name in messages): inside (lo, hi),
+   increasing. */
+static int check_inner(ttb_error *err, const char *what, int ninner, const double *inner,
+                       double lo, double hi) {
+  int i;
+  if (ninner < 0 || ninner > TTB_SUB_MAX_INNER)
+    return ttb_fail(err, TTB_EINVAL, "substructure: %s: %d inner supports: give 0 to %d", what,
+                    ninner, TTB_SUB_MAX_INNER);
+  for (i = 0; i < ninner; i++) {
+    double prev = i ? inner[i - 1] : lo;
+    if (!(inner[i] > prev && inner[i] < hi && isfinite(inner[i])))
+      return ttb_fail(err, TTB_EINVAL, "substructure: %s: inner support %d at %g m does not lie "
+                      "between %g m (the support before) and %g m (the end)", what, i + 1,
+                      inner[i], prev, hi);
+  }
+  return 0;
+}
+
+static int check_deck(const ttb_sub_spec *s, int k, ttb_error *err) {
+  const ttb_sub_deck *d = &s->deck[k];
+  const double tol = TTB_SUB_SNAP * s->l_s;
+  char what[32];
+  int j, n = ttb_sub_sleepers(s, NULL), on = 0;
+  if (!finite2(d->from, d->to))
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m: its ends must be finite",
+                    k + 1, d->from, d->to);
+  if (!(d->from < d->to))
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m: its ends do not increase",
+                    k + 1, d->from, d->to);
+  if (d->from < s->x_a || d->to > s->x_b)
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m lies outside the line "
+                    "[%g, %g] m", k + 1, d->from, d->to, s->x_a, s->x_b);
+  if (k > 0 && !(d->from > s->deck[k - 1].to))
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m does not begin after deck "
+                    "%d [%g, %g] m ends (decks in order along the line, apart)", k + 1, d->from,
+                    d->to, k, s->deck[k - 1].from, s->deck[k - 1].to);
+  if (d->layout != TTB_DECK_BED && d->layout != TTB_DECK_SPRING && d->layout != TTB_DECK_LUMPED)
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d: layout %d: give TTB_DECK_BED (%d), "
+                    "TTB_DECK_SPRING (%d) or TTB_DECK_LUMPED (%d)", k + 1, (int)d->layout,
+                    TTB_DECK_BED, TTB_DECK_SPRING, TTB_DECK_LUMPED);
+  for (j = 0; j < n; j++) on += sleeper_at(s, j) >= d->from - tol && sleeper_at(s, j) <= d->to + tol;
+  if (!on)
+    return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m: no sleeper lies on it "
+                    "(it would carry nothing)", k + 1, d->from, d->to);
+  snprintf(what, sizeof what, "deck %d", k + 1);
+  return check_inner(err, what, d->ninner, d->inner, d->from, d->to);
+}
+
+static int check_track(const ttb_sub_spec *s, ttb_error *err) {
+  double span = s->x_b - s->x_a, bays, elements;
+  int k, rc;
+  if (!(s->l_s > 0 && isfinite(s->l_s)))
+    return ttb_fail(err, TTB_EINVAL, "substructure: sleeper spacing l_s = %g m must be positive "
+                    "and finite", s->l_s);
+  if (!(s->sleeper_offset >= 0 && s->sleeper_offset < s->l_s))
+    return ttb_fail(err, TTB_EINVAL, "substructure: sleeper_offset = %g m must lie in [0, l_s = "
+                    "%g m)", s->sleeper_offset, s->l_s);
+  if (s->rail_per_bay < 1)
+    return ttb_fail(err, TTB_EINVAL, "substructure: rail_per_bay = %d: give 1 or more rail "
+                    "elements per sleeper bay", s->rail_per_bay);
+  if (s->ends != TTB_END_FREE && s->ends != TTB_END_PINNED && s->ends != TTB_END_FIXED)
+    return ttb_fail(err, TTB_EINVAL, "substructure: rail ends %d: give TTB_END_FREE (%d), "
+                    "TTB_END_PINNED (%d) or TTB_END_FIXED (%d)", (int)s->ends, TTB_END_FREE,
+                    TTB_END_PINNED, TTB_END_FIXED);
+  if (sleeper_at(s, 0) > s->x_b + TTB_SUB_SNAP * s->l_s)
+    return ttb_fail(err, TTB_EINVAL, "substructure: no sleeper on the line [%g, %g] m: the first "
+                    "would lie at %g m", s->x_a, s->x_b, s->x_a + s->sleeper_offset);
+  /* the rail elements, in doubles: the sleepers may be more than an int */
+  bays = floor((span - s->sleeper_offset) / s->l_s + TTB_SUB_SNAP);
+  elements = bays * s->rail_per_bay + ttb_sub_piece(s, s->sleeper_offset) +
+             ttb_sub_piece(s, span - s->sleeper_offset - bays * s->l_s);
+  if (2 * (elements + 1) - 4 + (bays + 1) > TTB_SUB_MAX_DOF)
+    return too_many(err, 2 * (elements + 1) - 4 + (bays + 1));
+  if (s->ndeck < 0 || s->ndeck > TTB_SUB_MAX_BRIDGES)
+    return ttb_fail(err, TTB_EINVAL, "substructure: %d decks: give 0 to %d", s->ndeck,
+                    TTB_SUB_MAX_BRIDGES);
+  for (k = 0; k < s->ndeck; k++)
+    if ((rc = check_deck(s, k, err))) return rc;
+  return 0;
+}
+
+static int check_beam(const ttb_sub_spec *s, ttb_error *err) {
+  int rc;
+  double n;
+  if (s->elements < 1)
+    return ttb_fail(err, TTB_EINVAL, "substructure: beam: %d elements per span: give 1 or more",
+                    s->elements);
+  if ((rc = check_inner(err, "beam", s->ninner, s->inner, s->x_a, s->x_b))) return rc;
+  n = 2 * ((s->ninner + 1.0) * s->elements + 1) - (s->ninner + 2);
+  return n > TTB_SUB_MAX_DOF ? too_many(err, n) : 0;
+}
+
+int ttb_sub_check_spec(const ttb_sub_spec *s, ttb_error *err) {
+  if (s->kind != TTB_SUB_TRACK && s->kind != TTB_SUB_BEAM)
+    return ttb_fail(err, TTB_EINVAL, "substructure: kind %d: give TTB_SUB_TRACK (%d) or "
+                    "TTB_SUB_BEAM (%d)", (int)s->kind, TTB_SUB_TRACK, TTB_SUB_BEAM);
+  if (!finite2(s->x_a, s->x_b))
+    return ttb_fail(err, TTB_EINVAL, "substructure: line [%g, %g] m: its ends must be finite",
+                    s->x_a, s->x_b);
+  if (!(s->x_a < s->x_b))
+    return ttb_fail(err, TTB_EINVAL, "substructure: line [%g, %g] m: its ends do not increase",
+                    s->x_a, s->x_b);
+  return s->kind == TTB_SUB_TRACK ? check_track(s, err) : check_beam(s, err);
+}
