@@ -26,3 +26,10 @@ endforeach()
 
 add_test(NAME runtime_cli COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh"
   $<TARGET_FILE:ttb> "${FAKE_TTBGEN}" "${CMAKE_CURRENT_BINARY_DIR}/tmp_cli")
+
+# Finite-element substructures against closed forms and dense algebra.
+add_executable(test_runtime_substructure test_substructure.c)
+set_target_properties(test_runtime_substructure PROPERTIES C_EXTENSIONS OFF)
+target_link_libraries(test_runtime_substructure PRIVATE libttb)
+target_include_directories(test_runtime_substructure PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+add_test(NAME runtime_substructure COMMAND test_runtime_substructure)
