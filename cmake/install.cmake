@@ -18,7 +18,7 @@ install(FILES runtime/app/ttb_registry.h runtime/os/ttb_paths.h runtime/plot/ttb
   runtime/plot/ttb_figure.h runtime/app/ttb_run.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ttb)
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/generated/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ttb/models
   FILES_MATCHING PATTERN "*.h")
-install(TARGETS libttb ttb_models ttb_os ttb_plot ttb_registry ttb_app EXPORT ttbTargets
+install(TARGETS ttb_kernels libttb ttb_models ttb_os ttb_plot ttb_registry ttb_app EXPORT ttbTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT ttbTargets NAMESPACE ttb:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ttb)
 set_target_properties(libttb PROPERTIES EXPORT_NAME ttb)

@@ -12,8 +12,10 @@
 
 #include "cwriter.h"
 #include "dag.h"
+#include "errors.h"
 #include "ldl.h"
 #include "ttb_names.h"
+#include "ttb_substructure.h"
 
 namespace ttb {
 using namespace GiNaC;
@@ -242,6 +244,16 @@ Sparse from_columns(int nrow, const std::vector<std::vector<int>> &cols) {
   return s;
 }
 
+// code with its function "<model>_fn(" renamed "<model>_core_fn(": the
+// precompute of a model with substructures is the core's.
+std::string rename_core_in(const std::string &code, const std::string &model, const std::string &fn) {
+  std::string from = model + "_" + fn + "(", to = model + "_core_" + fn + "(";
+  std::string r = code;
+  size_t at = r.find(from);
+  if (at != std::string::npos) r.replace(at, from.size(), to);
+  return r;
+}
+
 class Emitter {
  public:
   Emitter(const Model &m, const Equations &eq) : m_(m), eq_(eq), nq_(int(m.coords.size())) {
@@ -252,8 +264,18 @@ class Emitter {
       dag_.bind(m.coords[i].qd, Op::State, nq_ + i);
       dag_.bind(m.coords[i].qdd, Op::Accel, i);
     }
+    // Field points of substructures: leaves after the state, x[2 nq + k]
+    // (the composer, ttb_subsys.h, hands the core [q, q', z]).
+    nz_ = int(m.points.size());
+    for (int k = 0; k < nz_; ++k) dag_.bind(m.points[k].sym, Op::State, 2 * nq_ + k);
+    subs_ = !m.subs.empty();
     for (size_t i = 0; i < m.params.size(); ++i)
       if (m.params[i].fit) fit_.push_back(int(i));
+    if (subs_ && !fit_.empty())
+      throw Error(m.params[fit_[0]].where + ": parameter '" + m.params[fit_[0]].name +
+                  "' is marked fit = true, but the model holds a substructure ('" + m.subs[0].name +
+                  "'), whose sensitivities are not derived yet: a model with a substructure "
+                  "cannot be fitted");
     plan_mass();
   }
 
@@ -269,6 +291,35 @@ class Emitter {
   long solve_cost() const;
 
   // ---- functions ----
+  // A model with substructures: the functions above are the core of the
+  // vehicle and couplings (file-local, over [q, q', z]); these write where
+  // the points are, the properties, and the descriptor's functions, which
+  // hand the work to the composer (ttb_subsys.h).
+  void fn_positions();
+  void fn_props();
+  std::string subsys_glue();
+  // "core_" + fn for a model with substructures, else fn.
+  std::string core(const std::string &fn) const { return subs_ ? "core_" + fn : fn; }
+  // The whole model's coordinates and work: the core's and the substructures'.
+  long total_nq() const {
+    long n = nq_;
+    for (const Substructure &sb : m_.subs) n += sb.ndof;
+    return n;
+  }
+  long total_nwork() const {
+    long n = work_->end();
+    for (const Substructure &sb : m_.subs) {
+      ttb_error err{};
+      ttb_sub *sub = ttb_sub_new(&sb.spec, &err);
+      if (!sub) throw Error(sb.where + ": " + err.msg);
+      n += ttb_sub_nwork(sub);
+      ttb_sub_free(sub);
+    }
+    return n;
+  }
+  std::string rename_core(const std::string &code, const std::string &fn) const {
+    return rename_core_in(code, name_, fn);
+  }
   void fn_rhs();
   void fn_jac_x();
   void fn_jac_p();
@@ -362,11 +413,22 @@ class Emitter {
   std::vector<int> component_;      // coupling components of M, for sparsity
   std::vector<std::pair<int, int>> mass_entries_;  // lower (i, j) of the per-evaluation M
   int nctx_ = 0;
+  int nz_ = 0;         // field points of substructures
+  bool subs_ = false;  // the model holds substructures
   int input_base_ = 0;
   long woodbury_factor_ops_ = 0, woodbury_solve_ops_ = 0;  // beyond M0's own solve
   std::string name_;
   std::string tables_;  // file-scope index tables used by the functions
   Sparse jac_pattern_, stiff_pattern_;
+  Sparse lam_jac_pattern_, lam_stiff_pattern_;  // dlam/d[x, z], dlamS/d[q, z] (substructures)
+  // The structural non-zeros of d e / d vars.
+  Sparse pattern_of(const std::vector<GiNaC::ex> &e, const std::vector<int> &vars) {
+    auto G = columns_of(nodes_of(e), vars);
+    std::vector<std::vector<int>> cols(vars.size());
+    for (size_t c = 0; c < vars.size(); ++c)
+      for (auto &entry : G[c]) cols[c].push_back(entry.first);
+    return from_columns(int(e.size()), cols);
+  }
 };
 
 void Emitter::plan_mass() {
@@ -589,9 +651,19 @@ void Emitter::accelerations_call(FunctionWriter &w) {
 
 void Emitter::fn_rhs() {
   FunctionWriter w = writer("f");
+  for (int k = 0; k < nz_; ++k) w.assign("lam[" + str(k) + "]", dag_.from(eq_.lam[k]));
   accelerations_call(w);
   w.text("  {\n    int i;\n    for (i = 0; i < " + str(nq_) + "; ++i) {\n      xdot[i] = x[" +
          str(nq_) + " + i];\n      xdot[" + str(nq_) + " + i] = f[i];\n    }\n  }\n  return 0;\n");
+  if (subs_) {
+    define("core_rhs",
+           "xdot[" + str(2 * nq_) + "] = [q', q''] of the coordinates and lam[" + str(nz_) +
+               "], the forces on the substructures at their field points. " + inputs() + " " +
+               failure(),
+           "double t, const double *x, const double *p, const double *w, double *xdot, double *lam",
+           w, true);
+    return;
+  }
   define("rhs",
          "xdot[" + str(2 * nq_) + "] = F(t, x) = [q', q''] of the first-order system. " +
              inputs() + " " + failure(),
@@ -626,19 +698,25 @@ std::vector<int> Emitter::nodes_of(const std::vector<ex> &e) {
 
 void Emitter::fn_jac_x() {
   auto G = columns_of(nodes_of(eq_.R), state_vars());
-  int nx = 2 * nq_;
+  int nx = 2 * nq_ + nz_;  // columns: the state, then the field points (substructures)
   std::vector<std::vector<int>> jcols(nx), gcols(nx);
   for (int c = 0; c < nx; ++c) {
-    if (c >= nq_) jcols[c].push_back(c - nq_);
+    if (c >= nq_ && c < 2 * nq_) jcols[c].push_back(c - nq_);
     std::vector<int> rows;
     for (auto &e : G[c]) rows.push_back(e.first);
     gcols[c] = rows;
     for (int r : mass_rows_reached(rows)) jcols[c].push_back(nq_ + r);
   }
-  Sparse J = from_columns(nx, jcols), Gs = from_columns(nq_, gcols);
+  Sparse J = from_columns(2 * nq_, jcols), Gs = from_columns(nq_, gcols);
   jac_pattern_ = J;
 
   FunctionWriter w = writer("f");
+  if (subs_) {
+    std::vector<ex> lam(eq_.lam.begin(), eq_.lam.end());
+    lam_jac_pattern_ = pattern_of(lam, state_vars());
+    dense_jacobian(w, "jl", lam, state_vars());
+    for (int k = 0; k < nz_; ++k) w.assign("lam[" + str(k) + "]", dag_.from(eq_.lam[k]));
+  }
   accelerations_call(w);
   w.text("  if (xdot) {\n    int i;\n    for (i = 0; i < " + str(nq_) + "; ++i) {\n      xdot[i] = x[" +
          str(nq_) + " + i];\n      xdot[" + str(nq_) + " + i] = f[i];\n    }\n  }\n");
@@ -658,16 +736,32 @@ void Emitter::fn_jac_x() {
   body += "    int col, j, k;\n";
   body += "    for (col = 0; col < " + str(nx) + "; ++col) {\n";
   body += "      k = colind[col];\n";
-  body += "      if (col >= " + str(nq_) + ") jac[k++] = 1.0;\n";
+  body += "      if (col >= " + str(nq_) + (subs_ ? " && col < " + str(2 * nq_) : std::string()) +
+          ") jac[k++] = 1.0;\n";
   body += "      if (gcol[col] == gcol[col + 1]) continue;\n";
   body += "      memset(b, 0, sizeof b);\n";
   body += "      for (j = gcol[col]; j < gcol[col + 1]; ++j) b[grow[j]] = g[j];\n";
   body += "      " + name_ + "_solve(w, ctx, b);\n";
   body += "      for (; k < colind[col + 1]; ++k) jac[k] = -b[row[k] - " + str(nq_) + "];\n";
-  body += "    }\n  }\n  return 0;\n";
+  body += "    }\n  }\n";
+  if (subs_)
+    body += "  memcpy(dlam, jl, sizeof(double) * " + str(std::max(1, nz_ * nx)) + ");\n";
+  body += "  return 0;\n";
   long ncols = 0;
   for (int cc = 0; cc < nx; ++cc) ncols += !G[cc].empty();
   w.text(body, ncols * solve_cost());
+  if (subs_) {
+    define("core_jac_x",
+           "jac = d[q', q'']/d[x, z] (" + str(2 * nq_) + " x " + str(nx) + "), the field points z[" +
+               str(nz_) + "] after the state, in the compressed columns of " + name_ +
+               "_jac_colind and _jac_row, as rhs's xdot unless NULL, lam[" + str(nz_) +
+               "] as core_rhs's and dlam = dlam/d[x, z], dense column-major. " + inputs() + " " +
+               failure(),
+           "double t, const double *x, const double *p, const double *w, double *xdot, "
+           "double *jac, double *lam, double *dlam",
+           w, true);
+    return;
+  }
   define("jac_x",
          "jac = dF/dx (" + str(nx) + " x " + str(nx) + "), its " +
              count(J.row.size(), "structural non-zero") + " in the compressed columns of " + name_ +
@@ -708,13 +802,13 @@ void Emitter::fn_outputs() {
   for (size_t i = 0; i < m_.outputs.size(); ++i)
     w.assign("y[" + str(i) + "]", dag_.from(m_.outputs[i].value));
   w.text("  return 0;\n");
-  define("outputs",
+  define(core("outputs"),
          "y[" + str(m_.outputs.size()) + "], the outputs listed above, at (t, x); xdot[" +
              str(2 * nq_) + "] = F(t, x) as rhs returns it (for q''). " + inputs() +
              " Returns 0.",
          "double t, const double *x, const double *xdot, const double *p, const double *w, "
          "double *y",
-         w);
+         w, subs_);
 }
 
 // Dense derivatives of expressions e over the variables z, column-major into
@@ -736,7 +830,7 @@ std::vector<int> Emitter::fit_vars() {
 
 std::vector<int> Emitter::state_vars() {
   std::vector<int> xs;
-  for (int i = 0; i < 2 * nq_; ++i) xs.push_back(dag_.variable(Op::State, i));
+  for (int i = 0; i < 2 * nq_ + nz_; ++i) xs.push_back(dag_.variable(Op::State, i));
   return xs;
 }
 
@@ -788,21 +882,46 @@ void Emitter::fn_static_jac_p() {
 void Emitter::fn_static() {
   std::vector<int> g = nodes_of(eq_.g), q(state_vars());
   q.resize(nq_);
+  for (int k = 0; k < nz_; ++k) q.push_back(dag_.variable(Op::State, 2 * nq_ + k));
   auto K = columns_of(g, q);
-  std::vector<std::vector<int>> cols(nq_);
+  int ncol = nq_ + nz_;  // q, then the field points
+  std::vector<std::vector<int>> cols(ncol);
   std::vector<int> entries;  // nodes of K in CSC order
-  for (int j = 0; j < nq_; ++j)
+  for (int j = 0; j < ncol; ++j)
     for (auto &[i, d] : K[j]) {
       cols[j].push_back(i);
       entries.push_back(d);
     }
   stiff_pattern_ = from_columns(nq_, cols);
   FunctionWriter w = writer("", 0, "q");
+  if (subs_) {
+    std::vector<ex> lamS(eq_.lamS.begin(), eq_.lamS.end());
+    lam_stiff_pattern_ = pattern_of(lamS, q);
+    w.text("  double ls[" + str(std::max(1, nz_)) + "];\n");
+    for (int k = 0; k < nz_; ++k) w.assign("ls[" + str(k) + "]", dag_.from(eq_.lamS[k]));
+    dense_jacobian(w, "jls", lamS, q);
+    w.text("  if (lam) memcpy(lam, ls, sizeof(double) * " + str(nz_) + ");\n"
+           "  if (dlam) memcpy(dlam, jls, sizeof(double) * " + str(std::max(1, nz_ * ncol)) + ");\n");
+  }
   w.text("  double gl[" + str(nq_) + "], Kl[" + str(std::max<size_t>(1, entries.size())) + "];\n");
   for (int i = 0; i < nq_; ++i) w.assign("gl[" + str(i) + "]", g[i]);
   for (size_t k = 0; k < entries.size(); ++k) w.assign("Kl[" + str(k) + "]", entries[k]);
   w.text("  if (g) memcpy(g, gl, sizeof gl);\n  if (K) memcpy(K, Kl, sizeof(double) * " +
          str(entries.size()) + ");\n  return 0;\n");
+  if (subs_) {
+    define("core_static",
+           "g[" + str(nq_) + "] = dV/dq - Q(t, q, q' = 0) at q = [q, 0, z] (the field points z[" +
+               str(nz_) + "] from q[" + str(2 * nq_) + "] on), K = dg/d[q, z] (" + str(nq_) +
+               " x " + str(ncol) + "), its " + count(entries.size(), "structural non-zero") +
+               " in the compressed columns of " + name_ +
+               "_stiff_colind and _stiff_row, lam[" + str(nz_) +
+               "] the forces on the substructures at rest and dlam = dlam/d[q, z], dense "
+               "column-major; each may be NULL. Returns 0.",
+           "double t, const double *q, const double *p, const double *w, double *g, double *K, "
+           "double *lam, double *dlam",
+           w, true);
+    return;
+  }
   define("static_residual",
          "g[" + str(nq_) + "] = dV/dq - Q(t, q, q' = 0), the static residual at q[" +
              str(nq_) + "], and K = dg/dq, its " + count(entries.size(), "structural non-zero") +
@@ -828,10 +947,10 @@ void Emitter::fn_mass() {
     for (int i = 0; i < nq_; ++i)
       if (!eq_.M[i][j].is_zero()) w.assign("M[" + str(i + j * nq_) + "]", dag_.from(eq_.M[i][j]));
   w.text("  return 0;\n");
-  define("mass",
+  define(core("mass"),
          "M = the mass matrix at (t, q[" + str(nq_) + "]), dense " + str(nq_) + " x " +
              str(nq_) + " column-major. Returns 0.",
-         "double t, const double *q, const double *p, const double *w, double *M", w);
+         "double t, const double *q, const double *p, const double *w, double *M", w, subs_);
 }
 
 void Emitter::fn_reports() {
@@ -902,7 +1021,8 @@ void Emitter::fn_precompute() {
              (m0_ ? "Returns 0, or 1 + k when " + std::string(eq_.low_rank ? "M0" : "M") +
                         " is not positive definite, k the coordinate whose pivot failed."
                   : "Returns 0."),
-         "const double *p, double *w", w);
+         "const double *p, double *w", w, subs_);
+  if (subs_) functions_.back().code = rename_core(functions_.back().code, "precompute");
 }
 
 
@@ -991,14 +1111,14 @@ std::string Emitter::header(const std::string &hash) const {
   c += "#ifndef TTB_GENERATED_" + n + "_H\n#define TTB_GENERATED_" + n + "_H\n";
   c += "#include \"ttb_model.h\"\n\n";
   const std::pair<std::string, std::pair<size_t, std::string>> sizes[] = {
-      {"NQ", {nq_, "coordinates q"}},
-      {"NX", {2 * nq_, "states x = [q, q']"}},
+      {"NQ", {size_t(total_nq()), "coordinates q"}},
+      {"NX", {size_t(2 * total_nq()), "states x = [q, q']"}},
       {"NP", {m_.params.size(), "parameters p"}},
       {"NFIT", {fit_.size(), "fitted parameters, the columns of jac_p"}},
       {"NY", {m_.outputs.size(), "outputs y"}},
       {"NINPUT", {m_.inputs.size(), "inputs, functions of position bound as tables in w"}},
       {"NREPORT", {m_.reports.size(), "reports r"}},
-      {"NWORK", {size_t(work_->end()), "doubles of w that precompute fills"}},
+      {"NWORK", {size_t(total_nwork()), "doubles of w that precompute fills"}},
       {"NNZ_JAC_X", {jac_pattern_.row.size(), "structural non-zeros of jac_x"}},
       {"NNZ_STIFF", {stiff_pattern_.row.size(), "structural non-zeros of K in static_residual"}}};
   size_t width = 0;
@@ -1027,9 +1147,11 @@ std::string Emitter::descriptor(const std::string &hash) {
     return c_array("char *const", n + "_" + what, v, c_string, false);
   };
   size_t np = m_.params.size(), ny = m_.outputs.size();
-  c += names("coord_names", [&](size_t i) { return m_.coords[i].name; }, size_t(nq_));
-  c += names("coord_units", [&](size_t i) { return m_.coords[i].unit; }, size_t(nq_));
-  c += names("coord_descr", [&](size_t i) { return m_.coords[i].meaning; }, size_t(nq_));
+  if (!subs_) {  // else filled at load (subsys_glue)
+    c += names("coord_names", [&](size_t i) { return m_.coords[i].name; }, size_t(nq_));
+    c += names("coord_units", [&](size_t i) { return m_.coords[i].unit; }, size_t(nq_));
+    c += names("coord_descr", [&](size_t i) { return m_.coords[i].meaning; }, size_t(nq_));
+  }
   c += names("param_names", [&](size_t i) { return m_.params[i].name; }, np);
   c += names("param_units", [&](size_t i) { return m_.params[i].unit; }, np);
   c += names("param_descr", [&](size_t i) { return m_.params[i].meaning; }, np);
@@ -1051,10 +1173,12 @@ std::string Emitter::descriptor(const std::string &hash) {
                          n + "_" + what + "_row};\n";
     return head + (head.size() + values.size() <= kWidth + 1 ? "" : "\n    ") + values;
   };
-  c += c_array("int", n + "_stiff_colind", stiff_pattern_.colind, [](int v) { return str(v); });
-  c += c_array("int", n + "_stiff_row", stiff_pattern_.row, [](int v) { return str(v); });
-  c += sparsity("stiff", stiff_pattern_);
-  c += sparsity("jac", jac_pattern_);
+  if (!subs_) {  // else the whole model's patterns are built at load (subsys_glue)
+    c += c_array("int", n + "_stiff_colind", stiff_pattern_.colind, [](int v) { return str(v); });
+    c += c_array("int", n + "_stiff_row", stiff_pattern_.row, [](int v) { return str(v); });
+    c += sparsity("stiff", stiff_pattern_);
+    c += sparsity("jac", jac_pattern_);
+  }
   const char *kinds[] = {"TTB_MASS_CONSTANT", "TTB_MASS_TIME", "TTB_MASS_STATE"};
   c += names("input_names", [&](size_t i) { return m_.inputs[i].name; }, m_.inputs.size());
   c += names("input_units", [&](size_t i) { return m_.inputs[i].unit; }, m_.inputs.size());
@@ -1073,15 +1197,17 @@ std::string Emitter::descriptor(const std::string &hash) {
   field("name", c_string(n));
   field("source", c_string(m_.source));
   field("hash", c_string(hash));
-  field("nq", str(nq_));
-  field("nx", str(2 * nq_));
+  field("nq", str(total_nq()));
+  field("nx", str(2 * total_nq()));
   field("np", str(np));
   field("nfit", str(fit_.size()));
   field("ny", str(ny));
-  field("nwork", str(work_->end()));
+  field("nwork", str(total_nwork()));
   field("mass_kind", kinds[int(eq_.mass_kind)]);
   field("mass_rank", str(rank_));
-  for (const char *f : {"coord_names", "coord_units", "coord_descr", "param_names", "param_units", "param_descr",
+  for (const char *f : {"coord_names", "coord_units", "coord_descr"})
+    field(f, (subs_ ? "(const char *const *)" : "") + n + "_" + f);
+  for (const char *f : {"param_names", "param_units", "param_descr",
                         "param_defaults", "fit_params", "output_names", "output_units",
                         "output_relative", "output_event", "input_names", "input_units", "input_descr", "report_names",
                         "report_units"})
@@ -1098,6 +1224,138 @@ std::string Emitter::descriptor(const std::string &hash) {
   return c;
 }
 
+// Where each field point is: pos[k] = x_k(t), from t and the parameters.
+void Emitter::fn_positions() {
+  FunctionWriter w = writer();
+  for (int k = 0; k < nz_; ++k) w.assign("pos[" + str(k) + "]", dag_.from(m_.points[k].x));
+  w.text("  return 0;\n");
+  define("core_positions",
+         "pos[" + str(nz_) + "], the positions [m] of the field points at t. Returns 0.",
+         "double t, const double *p, const double *w, double *pos", w, true);
+}
+
+// The properties of each substructure, ttb_sub_props laid out as doubles.
+void Emitter::fn_props() {
+  FunctionWriter w = writer();
+  for (size_t s = 0; s < m_.subs.size(); ++s)
+    for (int j = 0; j < kSubProps; ++j) {
+      const ex &e = m_.subs[s].props[j];
+      if (!e.is_zero()) w.assign("props[" + str(long(s) * kSubProps + j) + "]", dag_.from(e));
+    }
+  w.text("  return 0;\n");
+  define("core_props",
+         "props[" + str(long(m_.subs.size()) * kSubProps) + "]: each substructure's ttb_sub_props "
+         "as doubles, from p; the caller zeroes it first. Returns 0.",
+         "const double *p, const double *w, double *props", w, true);
+}
+
+// The composer's description of the model and the descriptor's functions,
+// each handing its work to ttb_subsys.h.
+std::string Emitter::subsys_glue() {
+  std::string n = name_, c;
+  long nsubdof = 0;
+  c += comment("The substructures' layouts (ttb_substructure.h), in numbers.");
+  c += "static const ttb_sub_spec " + n + "_specs[" + str(m_.subs.size()) + "] = {\n";
+  for (const Substructure &sb : m_.subs) {
+    const ttb_sub_spec &sp = sb.spec;
+    auto list = [](const double *v, int k) {
+      std::string r = "{";
+      for (int i = 0; i < k; ++i) r += (i ? ", " : "") + c_number(v[i]);
+      return r + (k ? "}" : "0}");
+    };
+    c += "    {.kind = " + str(sp.kind) + ", .x_a = " + c_number(sp.x_a) + ", .x_b = " +
+         c_number(sp.x_b) + ", .l_s = " + c_number(sp.l_s) + ", .sleeper_offset = " +
+         c_number(sp.sleeper_offset) + ",\n     .rail_per_bay = " + str(sp.rail_per_bay) +
+         ", .ends = " + str(sp.ends) + ", .elements = " + str(sp.elements) + ", .ninner = " +
+         str(sp.ninner) + ", .inner = " + list(sp.inner, sp.ninner) + ", .ndeck = " +
+         str(sp.ndeck) + ",\n     .deck = {";
+    for (int d = 0; d < sp.ndeck; ++d)
+      c += std::string(d ? ", " : "") + "{" + c_number(sp.deck[d].from) + ", " +
+           c_number(sp.deck[d].to) + ", " + str(sp.deck[d].ninner) + ", " +
+           list(sp.deck[d].inner, sp.deck[d].ninner) + ", " + str(sp.deck[d].layout) + "}";
+    c += std::string(sp.ndeck ? "" : "{0}") + "}},\n";
+    nsubdof += sb.ndof;
+  }
+  c += "};\n\n";
+  c += comment("The field points: substructure, line, x-derivative, time derivative.");
+  c += "static const ttb_subsys_point " + n + "_points[" + str(std::max(1, nz_)) + "] = {";
+  for (int k = 0; k < nz_; ++k) {
+    const FieldPoint &pt = m_.points[k];
+    c += std::string(k ? ", " : "") + (k % 4 == 0 ? "\n    " : "") + "{" + str(pt.sub) + ", " +
+         str(pt.line) + ", " + str(pt.order) + ", " + str(pt.torder) + "}";
+  }
+  c += std::string(nz_ ? "" : "{0, 0, 0, 0}") + "};\n\n";
+  long nq = nq_ + nsubdof;
+  c += comment("Filled when the model is loaded (ttb_subsys_init): names of every coordinate, "
+               "the patterns of the whole model's Jacobians.");
+  c += "static const char *" + n + "_coord_names[" + str(nq) + "], *" + n + "_coord_units[" +
+       str(nq) + "], *" + n + "_coord_descr[" + str(nq) + "];\n";
+  c += "static ttb_sparsity " + n + "_jac_sparsity, " + n + "_stiff_sparsity;\n";
+  auto sparsity = [&](const std::string &what, const Sparse &sp) {
+    return "static const ttb_sparsity " + n + "_core_" + what + " = {" + str(sp.nrow) + ", " +
+           str(sp.ncol) + ", " + n + "_" + what + "_colind, " + n + "_" + what + "_row};\n";
+  };
+  c += c_array("int", n + "_stiff_colind", stiff_pattern_.colind, [](int v) { return str(v); });
+  c += c_array("int", n + "_stiff_row", stiff_pattern_.row, [](int v) { return str(v); });
+  c += c_array("int", n + "_lam_jac_colind", lam_jac_pattern_.colind, [](int v) { return str(v); });
+  c += c_array("int", n + "_lam_jac_row", lam_jac_pattern_.row, [](int v) { return str(v); });
+  c += c_array("int", n + "_lam_stiff_colind", lam_stiff_pattern_.colind, [](int v) { return str(v); });
+  c += c_array("int", n + "_lam_stiff_row", lam_stiff_pattern_.row, [](int v) { return str(v); });
+  c += sparsity("jac", jac_pattern_) + sparsity("stiff", stiff_pattern_) +
+       sparsity("lam_jac", lam_jac_pattern_) + sparsity("lam_stiff", lam_stiff_pattern_) + "\n";
+  auto names = [&](const std::string &what, auto get) {
+    std::vector<std::string> v;
+    for (int i = 0; i < nq_; ++i) v.push_back(get(i));
+    return c_array("char *const", n + "_core_" + what, v, c_string, false);
+  };
+  c += names("coord_names", [&](int i) { return m_.coords[i].name; });
+  c += names("coord_units", [&](int i) { return m_.coords[i].unit; });
+  c += names("coord_descr", [&](int i) { return m_.coords[i].meaning; });
+  c += "static ttb_subsys " + n + "_subsys = {\n";
+  c += "    .ng = " + str(nq_) + ", .nz = " + str(nz_) + ", .nsub = " + str(m_.subs.size()) +
+       ", .nq = " + str(nq) + ", .core_nwork = " + str(work_->end()) + ",\n";
+  c += "    .specs = " + n + "_specs, .points = " + n + "_points,\n";
+  c += "    .core_names = " + n + "_core_coord_names, .core_units = " + n + "_core_coord_units, "
+       ".core_descr = " + n + "_core_coord_descr,\n";
+  c += "    .core_jac = &" + n + "_core_jac, .core_stiff = &" + n + "_core_stiff,\n";
+  c += "    .lam_jac = &" + n + "_core_lam_jac, .lam_stiff = &" + n + "_core_lam_stiff,\n";
+  for (const char *f : {"precompute", "props", "positions", "rhs", "jac_x", "outputs", "mass", "static"})
+    c += std::string("    .core_") + f + " = " + n + "_core_" + f + ",\n";
+  c += "    .coord_names = " + n + "_coord_names, .coord_units = " + n + "_coord_units, "
+       ".coord_descr = " + n + "_coord_descr,\n";
+  c += "    .jac = &" + n + "_jac_sparsity, .stiff = &" + n + "_stiff_sparsity};\n\n";
+  c += "__attribute__((constructor)) static void " + n + "_load(void) { ttb_subsys_init(&" + n +
+       "_subsys); }\n";
+  c += "__attribute__((destructor)) static void " + n + "_unload(void) { ttb_subsys_free(&" + n +
+       "_subsys); }\n\n";
+  struct Glue {
+    const char *fn, *params, *args;
+  };
+  const Glue glue[] = {
+      {"precompute", "const double *p, double *w", "p, w"},
+      {"rhs", "double t, const double *x, const double *p, const double *w, double *xdot",
+       "t, x, p, w, xdot"},
+      {"jac_x",
+       "double t, const double *x, const double *p, const double *w, double *xdot, double *jac",
+       "t, x, p, w, xdot, jac"},
+      {"outputs",
+       "double t, const double *x, const double *xdot, const double *p, const double *w, double *y",
+       "t, x, xdot, p, w, y"},
+      {"mass", "double t, const double *q, const double *p, const double *w, double *M",
+       "t, q, p, w, M"},
+      {"static_residual",
+       "double t, const double *q, const double *p, const double *w, double *g, double *K",
+       "t, q, p, w, g, K"}};
+  c += comment("The descriptor's functions: the whole model, vehicle and substructures, "
+               "composed by ttb_subsys.h from the core above and the sparse kernels.");
+  for (const Glue &g : glue) {
+    std::string proto = prototype("int " + n + "_" + g.fn, g.params);
+    prototypes_[g.fn] = proto;
+    c += proto + " {\n  return ttb_subsys_" + g.fn + "(&" + n + "_subsys, " + g.args + ");\n}\n";
+  }
+  return c + "\n";
+}
+
 EmittedModel Emitter::run(const std::string &hash) {
   std::string helpers = mass_helpers();
   fn_accelerations();
@@ -1107,8 +1365,12 @@ EmittedModel Emitter::run(const std::string &hash) {
   fn_outputs();
   fn_mass();
   fn_static();
-  fn_outputs_jac();
+  if (!subs_) fn_outputs_jac();
   if (!fit_.empty()) fn_static_jac_p();
+  if (subs_) {
+    fn_positions();
+    fn_props();
+  }
   if (!m_.reports.empty()) fn_reports();
   if (m_.has_duration) fn_duration();
   fn_precompute();  // last: the others have named the work slots; first in the file
@@ -1119,8 +1381,9 @@ EmittedModel Emitter::run(const std::string &hash) {
       f.doc.replace(at, std::string(kNwork).size(), str(work_->end()));
     fns += comment(f.doc) + f.code;
   }
+  if (subs_) fns += subsys_glue();
   EmittedModel out;
-  out.nwork = work_->end();
+  out.nwork = total_nwork();
   out.operations = ops_;
   out.header = header(hash);
   std::string &c = out.source;
@@ -1134,6 +1397,7 @@ EmittedModel Emitter::run(const std::string &hash) {
   c += legend();
   c += "#include <math.h>\n#include <string.h>\n\n#include \"" + name_ + ".h\"\n";
   if (!m_.inputs.empty()) c += "#include \"ttb_spline.h\"\n";
+  if (subs_) c += "#include \"ttb_subsys.h\"\n";
   c += "\n";
   c += comment("The pattern of jac_x, dF/dx (" + str(2 * nq_) + " x " + str(2 * nq_) +
                "), in compressed columns: the rows of column j are "

@@ -231,8 +231,31 @@ Equations derive(const Model &m) {
       for (int i : m.symbols.in(term, SymKind::Qd)) f.add(i, -term.diff(m.coords[i].qd));
   exmap at_rest;
   for (const Coord &c : m.coords) at_rest[c.qd] = 0;
+  for (const FieldPoint &pt : m.points)
+    if (pt.torder > 0) at_rest[pt.sym] = 0;
   for (size_t i = 0; i < n; ++i)
     if (!m.Q[i].is_zero()) g.add(int(i), -m.Q[i].subs(at_rest, subs_options::no_pattern));
+
+  // The forces on the substructures at their field points.
+  SparseVector lam, lamS;
+  for (size_t k = 0; k < m.points.size(); ++k)
+    if (!m.point_loads[k].is_zero()) {
+      lam.add(int(k), m.point_loads[k]);
+      lamS.add(int(k), m.point_loads[k].subs(at_rest, subs_options::no_pattern));
+    }
+  for (const ex &V : m.V)
+    for (const ex &term : terms_of(V))
+      for (int k : m.symbols.in(term, SymKind::Field)) {
+        ex dV = term.diff(m.points[k].sym);
+        lam.add(k, -dV);
+        lamS.add(k, -dV);
+      }
+  for (const ex &D : m.D)
+    for (const ex &term : terms_of(D))
+      for (int k : m.symbols.in(term, SymKind::Field))
+        if (m.points[k].torder == 1) lam.add(k, -term.diff(m.points[k].sym));
+  eq.lam = lam.dense(m.points.size());
+  eq.lamS = lamS.dense(m.points.size());
 
   KineticSplit split;
   for (const KineticTerm &k : m.kinetic) split_kinetic(m, k.value, 1, split);

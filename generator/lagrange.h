@@ -7,6 +7,10 @@
 // with the time derivative total, so moving contacts bring their own terms.
 // Static equilibrium solves g(q) = dV/dq - Q(t, q, q' = 0) = 0; its Jacobian
 // K = dg/dq, like every other Jacobian, is taken on the optimiser's graph (dag.h).
+// A substructure's field points z_k are not coordinates: the equations of the
+// coordinates hold them as known functions of the state, and the forces on the
+// substructure are lam_k = -dV/dz_k - dD/dz_k + F de/dz_k, which the runtime
+// spreads over the DOFs by the shape functions (ttb_subsys.h).
 //
 // The mass matrix is also split as M = M0(p) + sum_k v_k v_k^T when the
 // kinetic energy is a constant part plus squares c (a . q' + b)^2 whose a
@@ -32,6 +36,11 @@ struct Equations {
   ExMatrix M0;                      // nq x nq, parameters only (when low_rank)
   std::vector<std::vector<GiNaC::ex>> V;  // r columns of nq (when low_rank)
   std::vector<GiNaC::ex> g;         // static residual, nq
+  // Per field point k (model.h FieldPoint), the force lam_k the rest of the
+  // model puts on the substructure there, spread by the shape functions:
+  //   lam_k = -dV/dz_k (torder 0) - dD/dz_k (torder 1) + the loads' F de/dz_k,
+  // and lamS_k, the same at rest (q' = 0, the field's rates 0).
+  std::vector<GiNaC::ex> lam, lamS;
 };
 
 Equations derive(const Model &m);

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstddef>
 #include <cstring>
 #include <map>
 #include <set>
@@ -25,6 +26,7 @@
 #include "ttb_paths.h"
 #include "ttb_fs.h"
 #include "ttb_sandbox.h"
+#include "ttb_substructure.h"
 
 namespace ttb {
 using namespace GiNaC;
@@ -188,7 +190,9 @@ ex model_ex(lua_State *L, int i, const char *what) {
 // Symbol sets of the model, to classify what an expression depends on.
 struct Dependence {
   bool q = false, qd = false, qdd = false, t = false;
-  bool any_state() const { return q || qd || qdd || t; }
+  bool field = false;                   // a substructure's field at a point
+  bool field_rate = false, field_acc = false;  // of its velocities, its accelerations
+  bool any_state() const { return q || qd || qdd || t || field; }
 };
 
 Dependence depends(const Model &m, const ex &e) {
@@ -198,18 +202,62 @@ Dependence depends(const Model &m, const ex &e) {
     d.qd = d.qd || r.kind == SymKind::Qd;
     d.qdd = d.qdd || r.kind == SymKind::Qdd;
     d.t = d.t || r.kind == SymKind::Time;
+    if (r.kind == SymKind::Field) {
+      d.field = true;
+      d.field_rate = d.field_rate || m.points[r.index].torder == 1;
+      d.field_acc = d.field_acc || m.points[r.index].torder == 2;
+    }
   }
   return d;
 }
 
-// de/dt with e's coordinates and velocities moving: only those e holds.
-ex total_derivative(const Model &m, const ex &e) {
+// The symbol of the field point (sub, line, order, torder) at x (model.h
+// FieldPoint), registered once: the same point read twice is one symbol.
+ex field_point(Model &m, int sub, int line, int order, int torder, const ex &x) {
+  for (const FieldPoint &pt : m.points)
+    if (pt.sub == sub && pt.line == line && pt.order == order && pt.torder == torder &&
+        pt.x.is_equal(x))
+      return pt.sym;
+  static const char *const what[] = {"w", "slope", "curvature"};
+  static const char *const rate[] = {"", "_rate", "_acc"};
+  FieldPoint pt;
+  pt.sub = sub;
+  pt.line = line;
+  pt.order = order;
+  pt.torder = torder;
+  pt.x = x;
+  pt.sym = realsymbol(m.subs[sub].name + "_" + what[order] + rate[torder] + "_" +
+                      std::to_string(m.points.size()));
+  m.symbols.add(pt.sym, SymKind::Field, int(m.points.size()));
+  m.points.push_back(pt);
+  m.point_loads.push_back(0);
+  return pt.sym;
+}
+
+// de/dt with e's coordinates and velocities moving: only those e holds. A
+// field point z(x(t), t) moves with its DOFs and its position:
+//   dz/dt = z at torder + 1 + dx/dt z at order + 1.
+ex total_derivative(Model &m, const ex &e) {
   ex r = 0;
   for (const SymRef &s : m.symbols.in(e)) {
     if (s.kind == SymKind::Time) r += e.diff(m.t);
     const Coord *c = s.kind == SymKind::Q || s.kind == SymKind::Qd ? &m.coords[s.index] : nullptr;
     if (s.kind == SymKind::Q) r += e.diff(c->q) * c->qd;
     if (s.kind == SymKind::Qd) r += e.diff(c->qd) * c->qdd;
+    if (s.kind == SymKind::Field) {
+      FieldPoint pt = m.points[s.index];  // a copy: field_point may grow the vector
+      if (pt.torder >= 2)
+        throw Error("the acceleration of a substructure's field cannot be differentiated again");
+      ex dz = field_point(m, pt.sub, pt.line, pt.order, pt.torder + 1, pt.x);
+      ex v = pt.x.diff(m.t);
+      if (!v.is_zero()) {
+        if (pt.order >= 2)
+          throw Error("a moving point reads the third derivative of a substructure's field "
+                      "(the derivative of its curvature), which its cubic elements do not hold");
+        dz += v * field_point(m, pt.sub, pt.line, pt.order + 1, pt.torder, pt.x);
+      }
+      r += e.diff(pt.sym) * dz;
+    }
   }
   return r;
 }
@@ -437,7 +485,8 @@ int l_coord(lua_State *L) {
 int l_dot(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = model_ex(L, 1, "dot's argument");
-  if (depends(f.model, e).qdd) fail(L, "dot: the argument already holds accelerations");
+  if (depends(f.model, e).qdd || depends(f.model, e).field_acc)
+    fail(L, "dot: the argument already holds accelerations");
   push_ex(L, total_derivative(f.model, e));
   return 1;
 }
@@ -445,7 +494,8 @@ int l_dot(lua_State *L) {
 int l_ddot(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = model_ex(L, 1, "ddot's argument");
-  if (depends(f.model, e).qd || depends(f.model, e).qdd)
+  Dependence d = depends(f.model, e);
+  if (d.qd || d.qdd || d.field_rate || d.field_acc)
     fail(L, "ddot: the argument must be a position expression (no velocities)");
   push_ex(L, total_derivative(f.model, total_derivative(f.model, e)));
   return 1;
@@ -460,6 +510,10 @@ int l_kinetic(lua_State *L) {
   ex e = model_ex(L, 1, "kinetic energy");
   Dependence d = depends(f.model, e);
   if (d.qdd) fail(L, "kinetic energy must not hold accelerations");
+  if (d.field)
+    fail(L, "kinetic energy must not hold a substructure's field: a mass moving with the rail "
+            "(rigid contact) is not supported on a finite-element track; couple the wheel "
+            "through a contact spring (ttb.contact hertz or unilateral)");
   if (!at_most_degree_in_velocities(f.model, e, 2))
     fail(L, "kinetic energy is of degree higher than two in the velocities");
   f.model.kinetic.push_back({e, place(L)});
@@ -471,7 +525,8 @@ int l_potential(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = model_ex(L, 1, "potential energy");
   Dependence d = depends(f.model, e);
-  if (d.qd || d.qdd) fail(L, "potential energy must not depend on velocities or accelerations");
+  if (d.qd || d.qdd || d.field_rate || d.field_acc)
+    fail(L, "potential energy must not depend on velocities or accelerations");
   f.model.V.push_back(e);
   contributed(L, "potential energy", e);
   return 0;
@@ -480,7 +535,8 @@ int l_potential(lua_State *L) {
 int l_dissipation(lua_State *L) {
   Frontend &f = frontend(L);
   ex e = model_ex(L, 1, "dissipation function");
-  if (depends(f.model, e).qdd) fail(L, "dissipation function must not hold accelerations");
+  if (depends(f.model, e).qdd || depends(f.model, e).field_acc)
+    fail(L, "dissipation function must not hold accelerations");
   if (!at_most_degree_in_velocities(f.model, e, 2))
     fail(L, "Rayleigh dissipation is of degree higher than two in the velocities");
   f.model.D.push_back(e);
@@ -494,10 +550,14 @@ int l_load(lua_State *L) {
   Frontend &f = frontend(L);
   ex F = model_ex(L, 1, "force");
   ex e = model_ex(L, 2, "displacement");
-  if (depends(f.model, F).qdd) fail(L, "load: the force must not hold accelerations");
+  if (depends(f.model, F).qdd || depends(f.model, F).field_acc)
+    fail(L, "load: the force must not hold accelerations");
   Dependence de = depends(f.model, e);
-  if (de.qd || de.qdd) fail(L, "load: the displacement must be a position expression");
+  if (de.qd || de.qdd || de.field_rate || de.field_acc)
+    fail(L, "load: the displacement must be a position expression");
   for (int i : f.model.symbols.in(e, SymKind::Q)) f.model.Q[i] += F * e.diff(f.model.coords[i].q);
+  for (int k : f.model.symbols.in(e, SymKind::Field))
+    f.model.point_loads[k] += F * e.diff(f.model.points[k].sym);
   contributed(L, "load", F * e);
   return 0;
 }
@@ -515,7 +575,8 @@ int l_force(lua_State *L) {
   Frontend &f = frontend(L);
   int k = coord_index(L, 1);
   ex F = model_ex(L, 2, "force");
-  if (depends(f.model, F).qdd) fail(L, "force must not hold accelerations");
+  if (depends(f.model, F).qdd || depends(f.model, F).field_acc)
+    fail(L, "force must not hold accelerations");
   f.model.Q[k] += F;
   contributed(L, "force on " + f.model.coords[k].name, F);
   return 0;
@@ -557,7 +618,7 @@ int l_output(lua_State *L) {
     lua_getfield(L, 4, "event");
     o.event = lua_toboolean(L, -1);
     lua_pop(L, 1);
-    if (o.event && depends(f.model, o.value).qdd)
+    if (o.event && (depends(f.model, o.value).qdd || depends(f.model, o.value).field_acc))
       fail(L, "output '" + name + "': an event output must not hold accelerations");
   }
   f.model.outputs.push_back(o);
@@ -582,6 +643,208 @@ int l_report(lua_State *L) {
   f.model.reports.push_back(r);
   contributed(L, "report '" + name + "'", r.value);
   return 0;
+}
+
+// ---- substructures (ttb_substructure.h) ----
+
+// Keys of an options table that are not in `known`: a misspelt one would be
+// ignored silently.
+void check_keys(lua_State *L, int idx, const std::set<std::string> &known, const std::string &what) {
+  lua_pushnil(L);
+  while (lua_next(L, idx)) {
+    lua_pop(L, 1);
+    const char *key = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : nullptr;
+    if (!key || !known.count(key)) {
+      std::string list;
+      for (const std::string &k : known) list += (list.empty() ? "" : ", ") + k;
+      fail(L, what + ": unknown key " + (key ? "'" + shown(key) + "'" : std::string("(not a name)")) +
+                  " (" + list + ")");
+    }
+  }
+}
+
+// Field `key` of the table at idx, a plain number (the layout is structural:
+// numbers when the model is generated), or `fallback` when absent (NaN:
+// required).
+double layout_number(lua_State *L, int idx, const char *key, double fallback, const std::string &what) {
+  lua_getfield(L, idx, key);
+  double v = fallback;
+  if (!lua_isnil(L, -1)) {
+    if (lua_type(L, -1) != LUA_TNUMBER)
+      fail(L, what + ": " + key + " must be a number (the layout is fixed when the model is "
+                               "generated; use arg() to vary it)");
+    v = lua_tonumber(L, -1);
+  }
+  lua_pop(L, 1);
+  if (!std::isfinite(v)) fail(L, what + ": " + key + " must be given as a finite number");
+  return v;
+}
+
+// A list of numbers at field `key` (absent: none), at most `max`.
+int layout_list(lua_State *L, int idx, const char *key, double *out, int max, const std::string &what) {
+  lua_getfield(L, idx, key);
+  int n = 0;
+  if (!lua_isnil(L, -1)) {
+    if (!lua_istable(L, -1)) fail(L, what + ": " + key + " must be a list of numbers");
+    n = int(luaL_len(L, -1));
+    if (n > max) fail(L, what + ": " + key + " holds more than " + std::to_string(max) + " positions");
+    for (int i = 1; i <= n; ++i) {
+      lua_rawgeti(L, -1, i);
+      if (lua_type(L, -1) != LUA_TNUMBER || !std::isfinite(lua_tonumber(L, -1)))
+        fail(L, what + ": " + key + "[" + std::to_string(i) + "] must be a finite number");
+      out[i - 1] = lua_tonumber(L, -1);
+      lua_pop(L, 1);
+    }
+  }
+  lua_pop(L, 1);
+  return n;
+}
+
+// Field `key` of the table at idx as a parameter expression (absent: 0).
+ex property(lua_State *L, int idx, const char *key, const std::string &what) {
+  lua_getfield(L, idx, key);
+  ex e = 0;
+  if (!lua_isnil(L, -1)) {
+    e = model_ex(L, -1, (what + ": " + key).c_str());
+    if (depends(frontend(L).model, e).any_state())
+      fail(L, what + ": " + key + " must be a parameter expression (no time, no coordinates)");
+  }
+  lua_pop(L, 1);
+  return e;
+}
+
+// One choice among names at field `key` (absent: the first).
+int layout_choice(lua_State *L, int idx, const char *key, std::initializer_list<const char *> names,
+                  const std::string &what) {
+  lua_getfield(L, idx, key);
+  int r = 0;
+  if (!lua_isnil(L, -1)) {
+    const char *v = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : "";
+    r = -1;
+    int k = 0;
+    std::string list;
+    for (const char *n : names) {
+      if (std::strcmp(v, n) == 0) r = k;
+      list += (k++ ? ", " : "") + std::string(n);
+    }
+    if (r < 0) fail(L, what + ": " + key + " must be one of " + list);
+  }
+  lua_pop(L, 1);
+  return r;
+}
+
+// substructure { name, kind = "track" | "beam", layout numbers, props = { ... } }
+// -> its index, for field(s, line, order, x). Checked and sized at once by the
+// runtime's own layout code (ttb_sub_new), so the model knows its DOFs.
+int l_substructure(lua_State *L) {
+  Frontend &f = frontend(L);
+  luaL_checktype(L, 1, LUA_TTABLE);
+  Substructure sub;
+  lua_getfield(L, 1, "name");
+  sub.name = lua_type(L, -1) == LUA_TSTRING ? string_arg(L, -1) : std::string();
+  lua_pop(L, 1);
+  claim_name(L, sub.name, "substructure");
+  std::string what = "substructure '" + sub.name + "'";
+  check_keys(L, 1, {"name", "kind", "x_a", "x_b", "l_s", "sleeper_offset", "rail_per_bay", "ends",
+                    "decks", "elements", "inner", "props"}, what);
+  ttb_sub_spec &sp = sub.spec;
+  sp.kind = layout_choice(L, 1, "kind", {"track", "beam"}, what) == 0 ? TTB_SUB_TRACK : TTB_SUB_BEAM;
+  sp.x_a = layout_number(L, 1, "x_a", NAN, what);
+  sp.x_b = layout_number(L, 1, "x_b", NAN, what);
+  if (sp.kind == TTB_SUB_TRACK) {
+    sp.l_s = layout_number(L, 1, "l_s", NAN, what);
+    sp.sleeper_offset = layout_number(L, 1, "sleeper_offset", 0, what);
+    sp.rail_per_bay = int(layout_number(L, 1, "rail_per_bay", 2, what));
+    sp.ends = ttb_rail_end(layout_choice(L, 1, "ends", {"free", "pinned", "fixed"}, what));
+    lua_getfield(L, 1, "decks");
+    int decks = lua_gettop(L);
+    if (!lua_isnil(L, decks)) {
+      if (!lua_istable(L, decks)) fail(L, what + ": decks must be a list of { from, to, ... }");
+      int n = int(luaL_len(L, decks));
+      if (n > TTB_SUB_MAX_BRIDGES)
+        fail(L, what + ": more than " + std::to_string(TTB_SUB_MAX_BRIDGES) + " decks");
+      for (int j = 1; j <= n; ++j) {
+        lua_rawgeti(L, decks, j);
+        int d = lua_gettop(L);
+        std::string dw = what + " deck " + std::to_string(j);
+        if (!lua_istable(L, d)) fail(L, dw + " must be a table { from, to, inner, layout }");
+        check_keys(L, d, {"from", "to", "inner", "layout"}, dw);
+        ttb_sub_deck &dk = sp.deck[j - 1];
+        dk.from = layout_number(L, d, "from", NAN, dw);
+        dk.to = layout_number(L, d, "to", NAN, dw);
+        dk.ninner = layout_list(L, d, "inner", dk.inner, TTB_SUB_MAX_INNER, dw);
+        dk.layout = ttb_deck_layout(layout_choice(L, d, "layout", {"bed", "spring", "lumped"}, dw));
+        lua_pop(L, 1);
+      }
+      sp.ndeck = n;
+    }
+    lua_pop(L, 1);
+  } else {
+    sp.elements = int(layout_number(L, 1, "elements", NAN, what));
+    sp.ninner = layout_list(L, 1, "inner", sp.inner, TTB_SUB_MAX_INNER, what);
+  }
+  ttb_error err{};
+  ttb_sub *built = ttb_sub_new(&sp, &err);
+  if (!built) fail(L, what + ": " + err.msg);
+  sub.ndof = ttb_sub_ndof(built);
+  ttb_sub_free(built);
+
+  // props, in the order of ttb_sub_props
+  lua_getfield(L, 1, "props");
+  int pr = lua_gettop(L);
+  if (!lua_istable(L, pr)) fail(L, what + ": props must be a table of its properties");
+  check_keys(L, pr, {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s", "k_b", "c_b", "m_b", "k_f",
+                     "c_f", "k_w", "c_w", "deck"}, what + " props");
+  const char *const own[] = {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s",
+                             "k_b", "c_b", "m_b", "k_f", "c_f", "k_w", "c_w"};
+  static_assert(offsetof(ttb_sub_props, deck) == 15 * sizeof(double), "ttb_sub_props layout");
+  static_assert(sizeof(ttb_sub_deck_props) == 6 * sizeof(double), "ttb_sub_deck_props layout");
+  for (const char *k : own) sub.props.push_back(property(L, pr, k, what));
+  lua_getfield(L, pr, "deck");
+  int dp = lua_gettop(L);
+  int ndp = lua_istable(L, dp) ? int(luaL_len(L, dp)) : 0;
+  if (!lua_isnil(L, dp) && !lua_istable(L, dp)) fail(L, what + ": props.deck must be a list");
+  if (ndp != sp.ndeck && sp.kind == TTB_SUB_TRACK)
+    fail(L, what + ": props.deck lists " + std::to_string(ndp) + " decks, the layout " +
+                std::to_string(sp.ndeck));
+  for (int j = 1; j <= TTB_SUB_MAX_BRIDGES; ++j) {
+    if (j <= ndp) {
+      lua_rawgeti(L, dp, j);
+      int d = lua_gettop(L);
+      std::string dw = what + " props.deck[" + std::to_string(j) + "]";
+      if (!lua_istable(L, d)) fail(L, dw + " must be a table");
+      check_keys(L, d, {"EI", "mu", "a", "b", "k_d", "c_d"}, dw);
+      for (const char *k : {"EI", "mu", "a", "b", "k_d", "c_d"}) sub.props.push_back(property(L, d, k, dw));
+      lua_pop(L, 1);
+    } else {
+      for (int k = 0; k < 6; ++k) sub.props.push_back(0);
+    }
+  }
+  lua_pop(L, 2);
+  sub.where = place(L);
+  f.model.subs.push_back(sub);
+  lua_pushinteger(L, lua_Integer(f.model.subs.size() - 1));
+  return 1;
+}
+
+// field(s, line, order, x): the order-th x-derivative (0, 1, 2) of line
+// `line`'s deflection of substructure s at the position x(t).
+int l_field(lua_State *L) {
+  Frontend &f = frontend(L);
+  lua_Integer s = luaL_checkinteger(L, 1), line = luaL_checkinteger(L, 2),
+              order = luaL_checkinteger(L, 3);
+  if (s < 0 || s >= lua_Integer(f.model.subs.size())) fail(L, "field: no such substructure");
+  const Substructure &sub = f.model.subs[size_t(s)];
+  int nlines = sub.spec.kind == TTB_SUB_TRACK ? 1 + sub.spec.ndeck : 1;
+  if (line < 0 || line >= nlines)
+    fail(L, "field: substructure '" + sub.name + "' has lines 0 to " + std::to_string(nlines - 1));
+  if (order < 0 || order > 2) fail(L, "field: the order is 0 (deflection), 1 (slope) or 2 (curvature)");
+  ex x = model_ex(L, 4, "field position");
+  Dependence d = depends(f.model, x);
+  if (d.q || d.qd || d.qdd || d.field)
+    fail(L, "field: the position must be a function of time and parameters only");
+  push_ex(L, field_point(f.model, int(s), int(line), int(order), 0, x));
+  return 1;
 }
 
 // zeta(x): the input's index is an upvalue of its __call, out of a model's reach.
@@ -796,6 +1059,7 @@ void build_sandbox(lua_State *L, Frontend &f) {
       {"require", guard<l_require>},      {"arg", guard<l_arg>},
       {"span", guard<l_span>},            {"fail", guard<l_fail>},
       {"positive_power", guard<l_positive_power>},
+      {"substructure", guard<l_substructure>}, {"field", guard<l_field>},
       {"sin", guard<math1<ex_sin, n_sin>>},    {"cos", guard<math1<ex_cos, n_cos>>},
       {"tan", guard<math1<ex_tan, n_tan>>},    {"exp", guard<math1<ex_exp, n_exp>>},
       {"log", guard<math1<ex_log, n_log>>},    {"sqrt", guard<math1<ex_sqrt, n_sqrt>>},
@@ -864,6 +1128,8 @@ bool at_most_degree_in_velocities(const Model &m, const ex &e, int degree) {
   realsymbol s("s");
   exmap scale;
   for (int i : m.symbols.in(e, SymKind::Qd)) scale[m.coords[i].qd] = s * m.coords[i].qd;
+  for (int k : m.symbols.in(e, SymKind::Field))
+    if (m.points[k].torder == 1) scale[m.points[k].sym] = s * m.points[k].sym;
   return e.subs(scale, subs_options::no_pattern).diff(s, degree + 1).expand().is_zero();
 }
 
@@ -908,8 +1174,8 @@ Model load_model(const std::string &path, const std::string &libdir,
   ttb_sandbox_close(L);
   if (status != LUA_OK) throw Error(message);
   check_given(f.model, given);
-  if (f.model.coords.empty()) throw Error(path + ": the model declares no coordinate");
-  if (f.model.kinetic.empty()) throw Error(path + ": the model has no kinetic energy");
+  if (f.model.coords.empty() && f.model.subs.empty()) throw Error(path + ": the model declares no coordinate");
+  if (f.model.kinetic.empty() && f.model.subs.empty()) throw Error(path + ": the model has no kinetic energy");
   return std::move(f.model);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "symbols.h"
+#include "ttb_substructure.h"
 
 namespace ttb {
 
@@ -50,6 +51,30 @@ struct Output {
 struct Input {
   std::string name, unit, meaning;
   SourcePlace where;
+};
+
+// A linear substructure held as sparse data (ttb_substructure.h): its
+// layout in numbers, its properties as parameter expressions (one per double
+// of ttb_sub_props, in that struct's order), its DOF count.
+struct Substructure {
+  std::string name;
+  ttb_sub_spec spec{};
+  std::vector<GiNaC::ex> props;  // kSubProps entries, as ttb_sub_props lays them out
+  int ndof = 0;
+  SourcePlace where;
+};
+constexpr int kSubProps = int(sizeof(ttb_sub_props) / sizeof(double));
+
+// The field of substructure `sub` on its line `line` at the position x(t) (a
+// function of time and parameters): its order-th derivative in x, of the
+// DOFs' values (torder 0), velocities (1) or accelerations (2). To the
+// equations it is a symbol whose value the runtime computes from the state
+// by the shape functions; its time derivative is the point of torder + 1
+// plus dx/dt times the point of order + 1.
+struct FieldPoint {
+  int sub = 0, line = 0, order = 0, torder = 0;
+  GiNaC::ex x;
+  GiNaC::realsymbol sym;
 };
 
 // A quantity of the parameters alone (a bare-beam frequency, a critical speed).
@@ -98,6 +123,9 @@ struct Model {
   std::vector<Input> inputs;
   std::vector<Report> reports;
   std::vector<Arg> args;     // in the order declared
+  std::vector<Substructure> subs;
+  std::vector<FieldPoint> points;    // every field point the model reads
+  std::vector<GiNaC::ex> point_loads;  // per point: the loads' generalised force on it
   std::vector<Contribution> contributions;
   std::vector<UserBlock> blocks;  // the user's blocks it loaded, in order (not the library's)
   GiNaC::ex duration;        // default end time, a parameter expression

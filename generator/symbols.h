@@ -13,7 +13,8 @@
 
 namespace ttb {
 
-enum class SymKind { Param = 0, Time = 1, Q = 2, Qd = 3, Qdd = 4 };
+// Field: the value of a substructure's field at a point (model.h FieldPoint).
+enum class SymKind { Param = 0, Time = 1, Q = 2, Qd = 3, Qdd = 4, Field = 5 };
 
 struct SymRef {
   SymKind kind;

@@ -1,6 +1,7 @@
 #include "verify.h"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,8 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <random>
+#include <set>
 #include <sstream>
 
 #include "blame.h"
@@ -18,21 +21,31 @@
 #include "ttb_dense.h"
 #include "ttb_instance.h"
 #include "ttb_model.h"
+#include "ttb_paths.h"
 #include "ttb_spawn.h"
 #include "ttb_spline.h"
+#include "ttb_substructure.h"
 
 namespace ttb {
 using namespace GiNaC;
 
 void compile_shared(const std::string &c_file, const std::string &so_file,
-                    const std::string &include_dir) {
+                    const std::string &include_dir, const std::string &kernels) {
   const char *cc = std::getenv("CC");
   std::string dir = c_file.substr(0, c_file.find_last_of('/') + 1), log = so_file + ".log";
   // gnu99: ISO C99 with the GNU extensions, among them no trigraphs. -pipe:
   // no assembly file between the compiler's passes to be left behind.
   std::vector<std::string> args = {cc && *cc ? cc : "cc", "-std=gnu99", "-O2", "-fPIC", "-shared", "-pipe",
                                    "-I", include_dir, "-I", dir.empty() ? "." : dir,
-                                   "-o", so_file, c_file, "-lm"};
+                                   "-o", so_file, c_file};
+  if (!kernels.empty()) {  // its own copy, bound inside the object (-Bsymbolic)
+    if (access(kernels.c_str(), R_OK) != 0)
+      throw Error("the model holds a substructure, but the kernels it links, " + kernels +
+                  ", are not there (a build or install without lib/)");
+    args.push_back(kernels);
+    args.push_back("-Wl,-Bsymbolic");
+  }
+  args.push_back("-lm");
   std::vector<char *> argv;
   for (std::string &a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -426,14 +439,251 @@ std::string Checker::run(int points) {
 
 }  // namespace
 
+// A model with substructures (ttb_subsys.h): the emitted whole against the
+// core's GiNaC equations with the field points computed from the state by the
+// kernels (which test_substructure tests on their own), and its Jacobians
+// against central differences over the core's columns, the DOFs under the
+// points and a sample of the others.
+class SubsChecker {
+ public:
+  SubsChecker(const Model &m, const Equations &eq, const ttb_model *d)
+      : m_(m), eq_(eq), d_(d), ng_(int(m.coords.size())), nq_(d->nq), nx_(d->nx),
+        p_(d->param_defaults, d->param_defaults + d->np) {
+    ttb_error err{};
+    long wsub = 0;
+    int at = ng_;
+    for (const Substructure &sb : m.subs) {
+      ttb_sub *sub = ttb_sub_new(&sb.spec, &err);
+      if (!sub) throw Error(sb.where + ": " + err.msg);
+      subs_.push_back(sub);
+      at_.push_back(at);
+      at += ttb_sub_ndof(sub);
+      wsub += ttb_sub_nwork(sub);
+    }
+    if (at != nq_) throw Error("internal: the substructures' DOFs do not add up to the descriptor's");
+    long wat = d->nwork - wsub;
+    for (ttb_sub *sub : subs_) {
+      wat_.push_back(wat);
+      wat += ttb_sub_nwork(sub);
+    }
+    if (!(in_ = ttb_instance_new(d, &err))) throw Error(err.msg);
+  }
+  ~SubsChecker() {
+    ttb_instance_free(in_);
+    for (ttb_sub *sub : subs_) ttb_sub_free(sub);
+  }
+
+  std::string run(int points) {
+    ttb_error err{};
+    if (ttb_instance_update(in_, &err)) throw Error(std::string("verification: ") + err.msg);
+    w_ = in_->w;
+    double t_end = 1;
+    if (d_->duration) d_->duration(p_.data(), &t_end);
+    if (!(t_end > 0 && std::isfinite(t_end))) t_end = 1;
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int k = 0; k < points; ++k) {
+      double t = t_end * (k + 0.5) / points;
+      std::vector<double> x(nx_);
+      for (int i = 0; i < nx_; ++i) x[i] = (i % nq_ < ng_ ? 1e-2 : 1e-4) * u(rng);
+      check_point(t, x, rng);
+    }
+    return "verified rhs, outputs and static residual of the core against GiNaC with the "
+           "substructures' kernels; jac_x and stiffness against finite differences at " +
+           std::to_string(points) + " random points";
+  }
+
+ private:
+  const double *sub_w(size_t s, ttb_sub_block b) const {
+    return w_ + wat_[s] + ttb_sub_w_offset(subs_[s], b);
+  }
+  std::vector<double> positions(double t) const {
+    exmap at;
+    for (size_t i = 0; i < m_.params.size(); ++i) at[m_.params[i].sym] = numeric(p_[i]);
+    at[m_.t] = numeric(t);
+    std::vector<double> pos;
+    for (const FieldPoint &pt : m_.points) pos.push_back(value_of(pt.x, at));
+    return pos;
+  }
+  double z_of(int k, double xk, const double *q, const double *qd, const double *qdd) const {
+    const FieldPoint &pt = m_.points[k];
+    const double *base = pt.torder == 0 ? q : pt.torder == 1 ? qd : qdd;
+    return base ? ttb_sub_field(subs_[pt.sub], pt.line, pt.order, xk, base + at_[pt.sub]) : 0.0;
+  }
+  // The reference [q', q''] and lam at (t, x).
+  std::vector<double> reference(double t, const std::vector<double> &x, exmap &at) const {
+    std::vector<double> pos = positions(t);
+    for (size_t i = 0; i < m_.params.size(); ++i) at[m_.params[i].sym] = numeric(p_[i]);
+    at[m_.t] = numeric(t);
+    for (int i = 0; i < ng_; ++i) {
+      at[m_.coords[i].q] = numeric(x[i]);
+      at[m_.coords[i].qd] = numeric(x[nq_ + i]);
+    }
+    for (size_t k = 0; k < m_.points.size(); ++k)
+      if (m_.points[k].torder < 2)
+        at[m_.points[k].sym] = numeric(z_of(int(k), pos[k], x.data(), x.data() + nq_, nullptr));
+    std::vector<std::vector<double>> M(ng_, std::vector<double>(ng_));
+    std::vector<double> f(ng_);
+    for (int i = 0; i < ng_; ++i) {
+      f[i] = value_of(eq_.f[i], at);
+      for (int j = 0; j < ng_; ++j) M[i][j] = eq_.M[i][j].is_zero() ? 0.0 : value_of(eq_.M[i][j], at);
+    }
+    std::vector<double> qdd = ng_ ? dense_solve(M, f) : std::vector<double>();
+    std::vector<double> xd(nx_, 0.0);
+    for (int i = 0; i < ng_; ++i) {
+      xd[i] = x[nq_ + i];
+      xd[nq_ + i] = qdd[i];
+      at[m_.coords[i].qdd] = numeric(qdd[i]);
+    }
+    for (size_t s = 0; s < subs_.size(); ++s) {
+      int a = at_[s], n = ttb_sub_ndof(subs_[s]);
+      for (int i = 0; i < n; ++i) xd[a + i] = x[nq_ + a + i];
+      ttb_sub_accel(subs_[s], w_ + wat_[s], x.data() + a, x.data() + nq_ + a, nullptr, xd.data() + nq_ + a);
+    }
+    for (size_t k = 0; k < m_.points.size(); ++k) {
+      double lam = value_of(eq_.lam[k], at);
+      const FieldPoint &pt = m_.points[k];
+      std::vector<double> r(ttb_sub_ndof(subs_[pt.sub]), 0.0);
+      ttb_sub_spread(subs_[pt.sub], pt.line, pt.order, pos[k], lam, r.data());
+      const double *minv = sub_w(pt.sub, TTB_SUB_MINV);
+      for (size_t i = 0; i < r.size(); ++i) xd[nq_ + at_[pt.sub] + i] += minv[i] * r[i];
+    }
+    for (size_t k = 0; k < m_.points.size(); ++k)
+      if (m_.points[k].torder == 2)
+        at[m_.points[k].sym] = numeric(z_of(int(k), pos[k], nullptr, nullptr, xd.data() + nq_));
+    return xd;
+  }
+  std::vector<double> rhs(double t, const std::vector<double> &x) const {
+    std::vector<double> xd(nx_);
+    if (d_->rhs(t, x.data(), p_.data(), w_, xd.data())) throw Error("verification: rhs failed");
+    return xd;
+  }
+  std::vector<double> residual(double t, const std::vector<double> &q) const {
+    std::vector<double> g(nq_);
+    if (d_->static_residual(t, q.data(), p_.data(), w_, g.data(), nullptr))
+      throw Error("verification: static_residual failed");
+    return g;
+  }
+  static void close(const std::string &what, const std::vector<double> &got,
+                    const std::vector<double> &want, double rtol, double t) {
+    double scale = 0;
+    for (double v : want) scale = std::max(scale, std::fabs(v));
+    for (size_t i = 0; i < got.size(); ++i)
+      if (!(std::fabs(got[i] - want[i]) <= rtol * (std::fabs(want[i]) + 1e-6 * scale) + 1e-300)) {
+        std::ostringstream s;
+        s.precision(17);
+        s << "verification failed: " << what << "[" << i << "] at t = " << t << ": emitted "
+          << got[i] << ", reference " << want[i];
+        throw Error(s.str());
+      }
+  }
+  // Column j of a CSC matrix against central differences of f at z.
+  void check_column(const std::string &what, const ttb_sparsity *sp, const std::vector<double> &vals,
+                    int j, std::vector<double> z,
+                    const std::function<std::vector<double>(const std::vector<double> &)> &f,
+                    double t) const {
+    double z0 = z[j], h = 1e-6 * std::max(1e-3, std::fabs(z0));
+    z[j] = z0 + h;
+    std::vector<double> a = f(z);
+    z[j] = z0 - h;
+    std::vector<double> b = f(z);
+    std::vector<double> col(a.size(), 0.0);
+    for (int k = sp->colind[j]; k < sp->colind[j + 1]; ++k) col[sp->row[k]] = vals[k];
+    double big = 0, cmax = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      big = std::max({big, std::fabs(a[i]), std::fabs(b[i])});
+      cmax = std::max(cmax, std::fabs(col[i]));
+    }
+    for (size_t i = 0; i < a.size(); ++i) {
+      double fd = (a[i] - b[i]) / (2 * h), err = std::fabs(fd - col[i]);
+      if (err <= 1e-5 * std::fabs(fd) + 1e-7 * cmax + 1e-9 * big / h) continue;
+      std::ostringstream s;
+      s.precision(10);
+      s << "verification failed: " << what << " (" << i << ", " << j << ") at t = " << t
+        << ": emitted " << col[i] << ", finite differences " << fd;
+      throw Error(s.str());
+    }
+  }
+  void check_point(double t, const std::vector<double> &x, std::mt19937_64 &rng) {
+    exmap at;
+    std::vector<double> want = reference(t, x, at), xd = rhs(t, x);
+    close("rhs", xd, want, 1e-9, t);
+    std::vector<double> y(std::max(1, d_->ny)), y_ref;
+    d_->outputs(t, x.data(), want.data(), p_.data(), w_, y.data());
+    for (const Output &o : m_.outputs) y_ref.push_back(value_of(o.value, at));
+    y.resize(d_->ny);
+    close("outputs", y, y_ref, 1e-9, t);
+
+    // static residual: the core's g and the forces at rest on the substructures
+    std::vector<double> q(x.begin(), x.begin() + nq_), qz(nx_, 0.0);
+    std::copy(q.begin(), q.end(), qz.begin());
+    exmap rest;
+    std::vector<double> gref(nq_, 0.0);
+    reference(t, qz, rest);
+    for (int i = 0; i < ng_; ++i) gref[i] = value_of(eq_.g[i], rest);
+    std::vector<double> pos = positions(t);
+    for (size_t s = 0; s < subs_.size(); ++s)
+      ttb_sub_static(subs_[s], w_ + wat_[s], q.data() + at_[s], nullptr, gref.data() + at_[s]);
+    for (size_t k = 0; k < m_.points.size(); ++k) {
+      const FieldPoint &pt = m_.points[k];
+      std::vector<double> r(ttb_sub_ndof(subs_[pt.sub]), 0.0);
+      ttb_sub_spread(subs_[pt.sub], pt.line, pt.order, pos[k], value_of(eq_.lamS[k], rest), r.data());
+      for (size_t i = 0; i < r.size(); ++i) gref[at_[pt.sub] + i] -= r[i];
+    }
+    close("static_residual", residual(t, q), gref, 1e-9, t);
+
+    // Jacobians over the core's columns, the DOFs under the points, and a sample
+    std::set<int> cols;
+    for (int i = 0; i < ng_; ++i) cols.insert(i);
+    for (size_t k = 0; k < m_.points.size(); ++k) {
+      const FieldPoint &pt = m_.points[k];
+      int dof[4];
+      double N[4];
+      int nd = ttb_sub_shape(subs_[pt.sub], pt.line, pt.order, pos[k], dof, N);
+      for (int i = 0; i < nd; ++i)
+        if (dof[i] >= 0) cols.insert(at_[pt.sub] + dof[i]);
+    }
+    std::uniform_int_distribution<int> pick(ng_, std::max(ng_, nq_ - 1));
+    for (int i = 0; i < 12 && nq_ > ng_; ++i) cols.insert(pick(rng));
+    std::vector<double> jac(d_->jac_x_sparsity->colind[nx_]), K(d_->stiff_sparsity->colind[nq_] + 1);
+    d_->jac_x(t, x.data(), p_.data(), w_, nullptr, jac.data());
+    d_->static_residual(t, q.data(), p_.data(), w_, nullptr, K.data());
+    auto f = [&](const std::vector<double> &z) { return rhs(t, z); };
+    auto g = [&](const std::vector<double> &z) { return residual(t, z); };
+    for (int c : cols) {
+      check_column("jac_x", d_->jac_x_sparsity, jac, c, x, f, t);
+      check_column("jac_x", d_->jac_x_sparsity, jac, nq_ + c, x, f, t);
+      check_column("stiffness", d_->stiff_sparsity, K, c, q, g, t);
+    }
+  }
+
+  const Model &m_;
+  const Equations &eq_;
+  const ttb_model *d_;
+  int ng_, nq_, nx_;
+  std::vector<double> p_;
+  std::vector<ttb_sub *> subs_;
+  std::vector<int> at_;
+  std::vector<long> wat_;
+  ttb_instance *in_ = nullptr;
+  const double *w_ = nullptr;
+};
+
 std::string check_model(const Model &m, const Equations &eq, const ttb_model *d, int points) {
+  if (!m.subs.empty()) return SubsChecker(m, eq, d).run(points);
   return Checker(m, eq, d).run(points);
 }
 
 Verified verify_model(const Model &m, const Equations &eq, const VerifyOptions &opt) {
   Verified v;
   auto t0 = std::chrono::steady_clock::now();
-  compile_shared(opt.c_file, opt.so_file, opt.include_dir);
+  std::string kernels;
+  if (!m.subs.empty()) {
+    char path[4096];
+    ttb_kernels_path(path, sizeof path);
+    kernels = path;
+  }
+  compile_shared(opt.c_file, opt.so_file, opt.include_dir, kernels);
   v.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   void *handle = dlopen(opt.so_file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw Error(std::string("cannot load the compiled model: ") + dlerror());

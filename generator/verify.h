@@ -44,8 +44,10 @@ Verified verify_model(const Model &m, const Equations &eq, const VerifyOptions &
 // descriptor m's code defines), at `points` random points; the account.
 std::string check_model(const Model &m, const Equations &eq, const ttb_model *d, int points);
 
-// Compile c_file into so_file (a shared object); throws with the compiler's output.
+// Compile c_file into so_file (a shared object), linking the archive
+// `kernels` into it when not empty (a model with substructures,
+// ttb_kernels_path); throws with the compiler's output.
 void compile_shared(const std::string &c_file, const std::string &so_file,
-                    const std::string &include_dir);
+                    const std::string &include_dir, const std::string &kernels = "");
 
 }  // namespace ttb

@@ -139,6 +139,9 @@ const char *ttb_sub_dof_unit(const ttb_sub *sub, int i);
 int ttb_sub_dof_vertical(const ttb_sub *sub, int i);
 /* Line l's ends [m]. */
 void ttb_sub_line_range(const ttb_sub *sub, int l, double *from, double *to);
+/* The DOFs of line l (its w and theta unknowns, ascending) into dofs (NULL:
+   only counted); returns how many. */
+int ttb_sub_line_dofs(const ttb_sub *sub, int l, int *dofs);
 
 /* Doubles of assembled values (ttb_sub_assemble) in the work array:
    [ Minv (n) | K (nnz) | C (nnz) | f_g (n) | Minv K (nnz) | Minv C (nnz) ]. */

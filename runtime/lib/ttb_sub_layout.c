@@ -309,3 +309,16 @@ void ttb_sub_line_range(const ttb_sub *sub, int l, double *from, double *to) {
   const ttb_sub_line *ln = &sub->line[l];
   *from = ln->x[0], *to = ln->x[ln->nnode - 1];
 }
+
+int ttb_sub_line_dofs(const ttb_sub *sub, int l, int *dofs) {
+  const ttb_sub_line *ln = &sub->line[l];
+  int n = 0;
+  for (int i = 0; i < ln->nnode; ++i)
+    for (int k = 0; k < 2; ++k) {
+      int d = k ? ln->dof_th[i] : ln->dof_w[i];
+      if (d < 0) continue;
+      if (dofs) dofs[n] = d;
+      ++n;
+    }
+  return n;
+}

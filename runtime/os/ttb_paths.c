@@ -62,6 +62,14 @@ void ttb_include_path(char *buf, size_t size) {
     snprintf(buf, size, "include/ttb");
 }
 
+void ttb_kernels_path(char *buf, size_t size) {
+  char dir[4096];
+  if (ttb_program_dir(dir, sizeof dir) == 0)
+    snprintf(buf, size, "%s/../lib/libttb_kernels.a", dir);
+  else
+    snprintf(buf, size, "lib/libttb_kernels.a");
+}
+
 int ttb_find_program(const char *prog, char *found) {
   const char *path = getenv("PATH"), *s;
   if (strchr(prog, '/')) return ttb_pathf(found, "%s", prog) == 0 && access(prog, X_OK) == 0;

@@ -42,6 +42,9 @@ void ttb_library_path(char *buf, size_t size);
 
 /* The headers generated code includes: <program dir>/../include/ttb. */
 void ttb_include_path(char *buf, size_t size);
+/* The kernels a model with substructures links into its shared object
+   (lib/libttb_kernels.a beside bin/, runtime/lib/CMakeLists.txt). */
+void ttb_kernels_path(char *buf, size_t size);
 
 /* Whether prog (a path, or a name looked up on the PATH) is executable:
    1 with its path in found (TTB_PATH_MAX bytes), else 0. */
