@@ -2,7 +2,8 @@
  * ttb_integrate.h: time integration of a first-order system, after GSL
  * odeiv2.
  *
- * Methods are small vtables (ttb_rk4, ttb_dopri5, ttb_bdf) behind one
+ * Methods are small vtables (ttb_rk4, ttb_dopri5, ttb_bdf, ttb_newmark,
+ * ttb_hht) behind one
  * driver, ttb_integrate, which advances x' = F(t, x) of a ttb_system
  * (ttb_system.h) from (t0, x0) to t_end and hands (t, x, xdot) to a callback
  * at the output times. The explicit steppers share the driver's step-size
@@ -14,7 +15,11 @@
  * cost while the step is set by the accuracy of the motion of interest;
  * bdf for a stiff model, where an explicit method's step is set by the
  * stability of fast, barely excited modes (a track with many modes per
- * layer, stiff contact springs) rather than by the motion of interest.
+ * layer, stiff contact springs) rather than by the motion of interest;
+ * newmark and hht, the implicit fixed-step schemes of structural dynamics,
+ * for a second-order system (ttb_system.second_order) at a step set by the
+ * motion of interest however stiff the model (unconditionally stable), hht
+ * damping the modes far above 1/dt (ttb_newmark.c).
  */
 #ifndef TTB_INTEGRATE_H
 #define TTB_INTEGRATE_H
@@ -33,13 +38,24 @@ extern const ttb_stepper_type *const ttb_dopri5; /* Dormand-Prince 5(4), adaptiv
 /* Variable-order (1-5), variable-step BDF with Newton iterations on the
    system's Jacobian (CVODE), adaptive, dense output: for stiff systems. */
 extern const ttb_stepper_type *const ttb_bdf;
+/* Newmark's average acceleration (beta = 1/4, gamma = 1/2, the trapezoidal
+   rule), fixed step, implicit: second order, no numerical damping. */
+extern const ttb_stepper_type *const ttb_newmark;
+/* Hilber-Hughes-Taylor alpha (hht_alpha of the options), fixed step,
+   implicit: second order, damps modes with h omega >> 1. */
+extern const ttb_stepper_type *const ttb_hht;
 
-/* The stepper called name ("rk4", "dopri5", "bdf"), or NULL. */
+/* The stepper called name ("rk4", "dopri5", "bdf", "newmark", "hht"), or NULL. */
 const ttb_stepper_type *ttb_stepper_find(const char *name);
-/* The names ttb_stepper_find knows, for messages: "rk4, dopri5 or bdf". */
+/* The names ttb_stepper_find knows, for messages: "rk4, dopri5, bdf, newmark
+   or hht". */
 const char *ttb_stepper_names(void);
 const char *ttb_stepper_name(const ttb_stepper_type *s);
 int ttb_stepper_adaptive(const ttb_stepper_type *s);
+
+/* hht's default alpha, and the range of alpha: -1/3 damps most. */
+#define TTB_HHT_ALPHA (-0.05)
+#define TTB_HHT_ALPHA_MIN (-1.0 / 3.0)
 
 /* bdf's default highest order: BDF2, the highest A-stable one (ttb_bdf.c). */
 #define TTB_BDF_ORDER 2
@@ -80,8 +96,10 @@ typedef struct ttb_events {
 
 typedef struct ttb_integrate_opts {
   const ttb_stepper_type *method;
-  double dt;        /* fixed step (rk4); first trial step (dopri5, bdf), 0 = automatic */
-  double rtol, atol; /* adaptive: local error per step <= atol + rtol |x_i| */
+  double dt;        /* fixed step (rk4, newmark, hht); first trial step (dopri5, bdf),
+                       0 = automatic */
+  double rtol, atol; /* adaptive: local error per step <= atol + rtol |x_i|; newmark
+                        and hht: how exactly each step's equation is solved */
   double h_min;     /* adaptive: smallest step; 0 = 1e-12 (t_end - t0) */
   double h_max;     /* adaptive: largest step; 0 = t_end - t0 */
   long max_steps;   /* attempted steps, accepted or not (bdf: taken); 0 = the
@@ -89,6 +107,7 @@ typedef struct ttb_integrate_opts {
   int pi_control;   /* dopri5: 1 = PI step-size control, 0 = standard control */
   ttb_linear_solver linear_solver; /* bdf */
   int max_order;    /* bdf: highest order 1 .. 5; 0 = TTB_BDF_ORDER */
+  double hht_alpha; /* hht: alpha in [-1/3, 0], TTB_HHT_ALPHA by default */
   double out_dt;    /* output every out_dt from t0 (the stepper's dense output
                        between steps: dopri5's 4th-order extension, rk4's cubic
                        Hermite; rk4 at a multiple of dt outputs its steps);
@@ -101,8 +120,8 @@ typedef struct ttb_integrate_opts {
   const ttb_events *events; /* zero crossings to locate; NULL = none */
 } ttb_integrate_opts;
 
-/* dopri5, rtol 1e-6, atol 1e-9, PI control, automatic linear solver, the
-   method's step limit, output every step. */
+/* dopri5, rtol 1e-6, atol 1e-9, PI control, automatic linear solver, hht's
+   alpha TTB_HHT_ALPHA, the method's step limit, output every step. */
 void ttb_integrate_defaults(ttb_integrate_opts *o);
 
 /* The default step limits: a fixed-step method's count is known before the
@@ -124,16 +143,23 @@ typedef struct ttb_integrate_stats {
   long steps;    /* accepted steps */
   long rejected; /* rejected steps (adaptive methods) */
   long nrhs;     /* calls of the system's rhs */
-  long njac;     /* Jacobians (bdf; by differences without the system's jac) */
-  long nsetup;   /* factorisations of the Newton matrix (bdf) */
+  long njac;     /* Jacobians (bdf: by differences without the system's jac; newmark,
+                    hht) */
+  long nsetup;   /* factorisations of the Newton matrix (bdf, newmark, hht) */
   double t;      /* time reached */
+  /* newmark and hht: the largest over the steps of the local error estimate
+     of Zienkiewicz and Xie, e_q = h^2 (beta - 1/6) (a_{n+1} - a_n), in the
+     RMS norm with weights 1 / (atol + rtol |q_i|) (dopri5's error test:
+     <= 1 is a step within the tolerances); 0 for the other methods. */
+  double err_est_max;
 } ttb_integrate_stats;
 
 /* The smallest relative tolerance: some forty rounding errors. */
 #define TTB_TOL_MIN 1e-14
 
 /* Checks o on its own (a method, dt > 0 for a fixed-step one, tolerances
-   rtol = 0 or in [TTB_TOL_MIN, 1) and atol > 0, a finite output interval);
+   rtol = 0 or in [TTB_TOL_MIN, 1) and atol > 0 for the adaptive and implicit
+   ones, hht's alpha in [-1/3, 0], a finite output interval);
    ttb_integrate does too, and also that the run is at most 1e9 s long and its
    steps (fixed step) and outputs countable. */
 int ttb_integrate_check(const ttb_integrate_opts *o, ttb_error *err);
@@ -155,7 +181,10 @@ double ttb_stepper_stable_dt(const ttb_stepper_type *s, double omega_max);
  * (rhs < 0 excepted: fatal at once) with smaller steps and stop with
  * TTB_ESTEP (the error test keeps failing at h_min), TTB_EBLOWUP or
  * TTB_EMODEL (the failure persists); bdf also with TTB_ENOCONV (the Newton
- * iteration keeps failing) or TTB_ESINGULAR (the Newton matrix is singular).
+ * iteration keeps failing) or TTB_ESINGULAR (the Newton matrix is singular);
+ * newmark and hht, fixed-step, stop with TTB_EBLOWUP, TTB_EMODEL, TTB_ENOCONV
+ * and TTB_ESINGULAR at once, and with TTB_EINVAL for a system not in
+ * second-order form or without a Jacobian.
  * err names the step, the time and the state component. stats may be NULL.
  */
 int ttb_integrate(const ttb_system *sys, double t0, const double *x0, double t_end,

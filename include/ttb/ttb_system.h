@@ -33,6 +33,10 @@ typedef struct ttb_system {
   const ttb_sparsity *jac_sparsity; /* nx x nx, rows ascending in each column;
                                        NULL without jac */
   void *params;
+  /* 1 when x = [q, q'] (nx = 2 nq) and F = [q', a(t, q, q')], the form of a
+     model (ttb_instance_system), which newmark and hht need; 0 otherwise
+     (the fitter's sensitivity system). */
+  int second_order;
   /* For messages, each may be NULL: what the system is ("model three_mass"),
      the name of state component i (written into buf, returned), and the
      message for a non-zero return rc of rhs at `context` ("at step 12,

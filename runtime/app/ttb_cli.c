@@ -68,6 +68,14 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     o->max_steps = (long)n;
     return 1;
   }
+  if (strcmp(opt, "--hht-alpha") == 0) {
+    double a;
+    if (ttb_cli_number(opt, value, &a)) return TTB_EXIT_USAGE;
+    if (!(a >= TTB_HHT_ALPHA_MIN && a <= 0.0))
+      return ttb_cli_usage("--hht-alpha takes an alpha from -1/3 to 0, got '%s'", value);
+    o->hht_alpha = a;
+    return 1;
+  }
   if (strcmp(opt, "--dt") == 0) num = &o->dt;
   else if (strcmp(opt, "--rtol") == 0) num = &o->rtol;
   else if (strcmp(opt, "--atol") == 0) num = &o->atol;

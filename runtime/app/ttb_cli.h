@@ -16,21 +16,27 @@ int ttb_cli_help(int argc, char **argv, const char *usage);
 /* Parses a finite number for option opt; prints and returns -1 on failure. */
 int ttb_cli_number(const char *opt, const char *s, double *v);
 /* The integration options every command takes (--method, --dt, --rtol,
-   --atol, --out-dt, --linear-solver, --max-order, --max-steps): when opt is one, sets it in o from
+   --atol, --out-dt, --linear-solver, --max-order, --hht-alpha, --max-steps): when opt is one,
+   sets it in o from
    value and returns 1; 0 when opt is not one of them; TTB_EXIT_USAGE
    (printed) for a bad value. */
 int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_opts *o);
 /* Their lines of a command's usage text. */
 #define TTB_CLI_INTEGRATE_USAGE                                                           \
   "  --method M         rk4 (fixed step, needs --dt), dopri5 (adaptive explicit, the\n"  \
-  "                     default) or bdf (adaptive implicit, for stiff models: fast\n"     \
-  "                     modes a crossing barely excites, e.g. stiff contact springs)\n"  \
-  "  --dt H             rk4 step; dopri5 and bdf first trial step [s]. rk4 is refused\n" \
-  "                     beyond its stability limit 2 sqrt(2)/omega_max, omega_max the\n"  \
-  "                     fastest mode about the initial state (ttb modes lists them)\n"     \
-  "  --rtol R --atol A  dopri5 and bdf tolerances (default 1e-6, 1e-9)\n"                \
+  "                     default), bdf (adaptive implicit, for stiff models: fast\n"      \
+  "                     modes a crossing barely excites, e.g. stiff contact springs),\n" \
+  "                     newmark or hht (fixed step, implicit, unconditionally stable:\n" \
+  "                     average acceleration; Hilber-Hughes-Taylor alpha, which damps\n" \
+  "                     modes far above 1/dt)\n"                                           \
+  "  --dt H             rk4, newmark and hht step; dopri5 and bdf first trial step [s].\n" \
+  "                     rk4 is refused beyond its stability limit 2 sqrt(2)/omega_max,\n" \
+  "                     omega_max the fastest mode about the initial state (ttb modes)\n"  \
+  "  --rtol R --atol A  dopri5 and bdf tolerances; how exactly newmark and hht solve\n"  \
+  "                     each step (default 1e-6, 1e-9)\n"                                  \
   "  --linear-solver S  bdf's Newton solves: auto (default), dense or sparse (KLU)\n"    \
   "  --max-order Q      bdf's highest order, 1 to 5 (default 2, A-stable)\n"            \
+  "  --hht-alpha A      hht's alpha, -1/3 (most damping) to 0 (newmark; default -0.05)\n" \
   "  --max-steps N      the step limit (default 1e6 for dopri5 and bdf, whose steps a\n"  \
   "                     stiff mode holds down; 1e8 for rk4)\n"                            \
   "  --out-dt D         output interval [s] (rk4: a multiple of --dt)\n"

@@ -275,6 +275,8 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
             stats.nrhs);
     if (stats.njac) fprintf(o->log, ", %ld Jacobians, %ld factorisations", stats.njac,
                             stats.nsetup);
+    if (io.method == ttb_newmark || io.method == ttb_hht)
+      fprintf(o->log, ", largest local error estimate %.3g (1 = the tolerances)", stats.err_est_max);
     fprintf(o->log, ", %.3g s CPU\n", (double)(clock() - c0) / CLOCKS_PER_SEC);
   }
   rc = write_results(m, o, &r.rec, &events, cols, ncols, cols + m->ny, ncomfort, err);

@@ -424,5 +424,5 @@ done:
   return rc;
 }
 
-static const ttb_stepper_type bdf_type = {"bdf", 5, 1, 0, NULL, NULL, bdf_integrate, 0.0};
+static const ttb_stepper_type bdf_type = {"bdf", 5, 1, 0, NULL, NULL, bdf_integrate, 0.0, NULL, NULL};
 const ttb_stepper_type *const ttb_bdf = &bdf_type;

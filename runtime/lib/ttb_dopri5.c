@@ -85,5 +85,5 @@ static void dopri5_dense(int n, double theta, double h, const double *x, const d
   }
 }
 
-static const ttb_stepper_type dopri5_type = {"dopri5", 5, 1, 6, dopri5_step, dopri5_dense, NULL, 0.0};
+static const ttb_stepper_type dopri5_type = {"dopri5", 5, 1, 6, dopri5_step, dopri5_dense, NULL, 0.0, NULL, NULL};
 const ttb_stepper_type *const ttb_dopri5 = &dopri5_type;

@@ -186,6 +186,7 @@ ttb_system ttb_instance_system(const ttb_instance *in) {
   s.jac = in->model->jac_x ? model_jac : NULL;
   s.jac_sparsity = in->model->jac_x_sparsity;
   s.params = (void *)in;
+  s.second_order = 1;
   s.name = in->label;
   s.state_name = model_state_name;
   s.explain = model_explain;

@@ -1,7 +1,7 @@
 /*
  * ttb_integrate.c: the integration driver: step-size control, output times,
- * blow-up detection and its messages. The steppers live in ttb_rk4.c and
- * ttb_dopri5.c; ttb_bdf.c brings its own driver.
+ * blow-up detection and its messages. The steppers live in ttb_rk4.c,
+ * ttb_dopri5.c and ttb_newmark.c; ttb_bdf.c brings its own driver.
  */
 #include "ttb_integrate.h"
 
@@ -100,10 +100,12 @@ const ttb_stepper_type *ttb_stepper_find(const char *name) {
   if (strcmp(name, ttb_rk4->name) == 0) return ttb_rk4;
   if (strcmp(name, ttb_dopri5->name) == 0) return ttb_dopri5;
   if (strcmp(name, ttb_bdf->name) == 0) return ttb_bdf;
+  if (strcmp(name, ttb_newmark->name) == 0) return ttb_newmark;
+  if (strcmp(name, ttb_hht->name) == 0) return ttb_hht;
   return NULL;
 }
 
-const char *ttb_stepper_names(void) { return "rk4, dopri5 or bdf"; }
+const char *ttb_stepper_names(void) { return "rk4, dopri5, bdf, newmark or hht"; }
 
 static const char *const linear_solver_names[] = {"auto", "dense", "sparse"};
 
@@ -128,6 +130,7 @@ void ttb_integrate_defaults(ttb_integrate_opts *o) {
   o->atol = 1e-9;
   o->max_steps = 0;
   o->pi_control = 1;
+  o->hht_alpha = TTB_HHT_ALPHA;
 }
 
 long ttb_integrate_max_steps(const ttb_integrate_opts *o) {
@@ -249,9 +252,11 @@ typedef struct driver {
   double *xout, *kout;
 } driver;
 
-/* Reports a failed evaluation (ttb_eval_rhs status rc) during step `step`. */
+/* Reports a failed evaluation (ttb_eval_rhs status rc) during step `step`;
+   another status is an implicit stepper's own, its message written. */
 static int fail_eval(driver *d, int rc, long step, double t, double h) {
   char advice[64];
+  if (rc != TTB_EMODEL && rc != TTB_EBLOWUP) return rc;
   snprintf(advice, sizeof advice, "try a smaller step, e.g. --dt %g", h / 4.0);
   return ttb_eval_fail(&d->e, rc, step, t, advice, d->err);
 }
@@ -378,7 +383,11 @@ int ttb_integrate_check(const ttb_integrate_opts *o, ttb_error *err) {
   if (o->max_order < 0 || o->max_order > 5)
     return ttb_fail(err, TTB_EINVAL, "method bdf: order %d is not 1 to 5 (--max-order)",
                     o->max_order);
-  if (o->method->adaptive &&
+  if (o->method == ttb_hht && !(o->hht_alpha >= TTB_HHT_ALPHA_MIN && o->hht_alpha <= 0.0))
+    return ttb_fail(err, TTB_EINVAL,
+                    "method hht: alpha %g is not in [-1/3, 0] (--hht-alpha; -1/3 damps most, 0 "
+                    "is newmark)", o->hht_alpha);
+  if ((o->method->adaptive || o->method->begin) &&
       !((o->rtol == 0.0 || (o->rtol >= TTB_TOL_MIN && o->rtol < 1.0)) && o->atol > 0.0 &&
         isfinite(o->atol)))
     return ttb_fail(err, TTB_EINVAL,
@@ -409,7 +418,7 @@ int ttb_integrate_check_omega(const ttb_integrate_opts *o, double omega_max, con
                   "%s: --method %s --dt %g s is beyond the method's stability limit %.4g s "
                   "(dt omega <= %.4g) for the fastest mode at the initial state, omega_max = "
                   "%.6g rad/s (%.6g Hz): the run would blow up; use --dt %g or less, or "
-                  "--method dopri5 or bdf",
+                  "--method dopri5, bdf, newmark or hht",
                   label, o->method->name, o->dt, limit, o->method->imag_stability, omega_max,
                   omega_max / (2.0 * 3.14159265358979323846), round_down(limit));
 }
@@ -468,7 +477,7 @@ int ttb_integrate(const ttb_system *sys, double t0, const double *x0, double t_e
   const int n = sys->nx;
   const double span = t_end - t0;
   driver d;
-  double *buf, *x, *xnew, *k1, *knew, *xerr, *work, *tmp;
+  double *buf = NULL, *x, *xnew, *k1, *knew, *xerr, *work, *tmp;
   double t = t0, h, tnew, h_min, h_max;
   long steps = 0, attempts = 0, rejected = 0, nsteps = 0, max_steps = ttb_integrate_max_steps(o);
   control ctl;
@@ -484,16 +493,20 @@ int ttb_integrate(const ttb_system *sys, double t0, const double *x0, double t_e
   d.o = o;
   d.e.sys = sys;
   d.e.nx = n;
+  if (s->begin && (rc = s->begin(&d.e, o, err))) return rc;
   d.out = out;
   d.ctx = ctx;
   d.err = err;
   d.t0 = t0;
   d.t_end = t_end;
-  if ((rc = schedule_outputs(&d, err))) return rc;
+  if ((rc = schedule_outputs(&d, err))) goto done;
   control_init(&ctl, o->pi_control);
 
   buf = malloc(sizeof(double) * (size_t)n * (size_t)(7 + s->nwork));
-  if (!buf) return ttb_fail(err, TTB_ENOMEM, "out of memory for %d state components", n);
+  if (!buf) {
+    rc = ttb_fail(err, TTB_ENOMEM, "out of memory for %d state components", n);
+    goto done;
+  }
   x = buf;
   xnew = x + n;
   k1 = xnew + n;
@@ -568,9 +581,12 @@ done:
     stats->steps = steps;
     stats->rejected = rejected;
     stats->nrhs = d.e.nrhs;
-    stats->njac = stats->nsetup = 0;
+    stats->njac = d.e.njac;
+    stats->nsetup = d.e.nsetup;
+    stats->err_est_max = d.e.err_est_max;
     stats->t = t;
   }
+  if (s->end) s->end(&d.e);
   ttb_crossings_free(&cross);
   free(buf);
   return rc;

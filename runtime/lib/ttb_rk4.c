@@ -21,9 +21,10 @@ static int rk4_step(ttb_eval *e, double t, double h, const double *x, const doub
 }
 
 /* Between steps: the cubic Hermite interpolant of (x, k1) and (xnew, knew),
-   whose error O(h^4) matches the method's global error. */
-static void rk4_dense(int n, double theta, double h, const double *x, const double *xnew,
-                      const double *k1, const double *knew, const double *work, double *xout) {
+   whose error O(h^4) matches rk4's global error (and is below the O(h^2) of
+   newmark and hht, which use it too). */
+void ttb_hermite_dense(int n, double theta, double h, const double *x, const double *xnew,
+                       const double *k1, const double *knew, const double *work, double *xout) {
   const double t2 = theta * theta, t3 = t2 * theta;
   const double h00 = 2 * t3 - 3 * t2 + 1, h10 = t3 - 2 * t2 + theta;
   const double h01 = -2 * t3 + 3 * t2, h11 = t3 - t2;
@@ -33,6 +34,6 @@ static void rk4_dense(int n, double theta, double h, const double *x, const doub
 }
 
 /* |h omega| <= 2 sqrt(2): where |1 + z + z^2/2 + z^3/6 + z^4/24| = 1 on z = i h omega. */
-static const ttb_stepper_type rk4_type = {"rk4",     4,    0, 4, rk4_step, rk4_dense,
-                                          NULL,      2.8284271247461903};
+static const ttb_stepper_type rk4_type = {
+    "rk4", 4, 0, 4, rk4_step, ttb_hermite_dense, NULL, 2.8284271247461903, NULL, NULL};
 const ttb_stepper_type *const ttb_rk4 = &rk4_type;

@@ -28,6 +28,12 @@ typedef struct ttb_eval {
   int bad;          /* first bad component of the last rejected state */
   double bad_value; /* its value */
   double t;         /* time of the last failed evaluation */
+  /* An implicit fixed-step method's own (newmark, hht: ttb_newmark.c): its
+     data from begin(), its Newton matrix's Jacobians and factorisations and
+     the largest weighted local error estimate of its steps. */
+  void *state;
+  long njac, nsetup;
+  double err_est_max;
 } ttb_eval;
 
 /* x holds no NaN, Inf or |x_i| > 1e100; else TTB_EBLOWUP with the first
@@ -78,9 +84,22 @@ struct ttb_stepper_type {
                    ttb_integrate_stats *stats, ttb_error *err);
   /* A fixed-step method: stable for an undamped mode of frequency omega
      while h omega is at most this (its stability interval on the imaginary
-     axis); 0 for an adaptive one, whose error control limits the step. */
+     axis); 0 for an adaptive one, whose error control limits the step, and
+     for an unconditionally stable one (newmark, hht). */
   double imag_stability;
+  /* An implicit fixed-step method (newmark, hht), NULL for the others: its
+     data for one integration into e->state (begin, with err for the
+     messages of its step's own failures, TTB_ENOCONV and TTB_ESINGULAR,
+     which step() returns with err filled), freed by end. Such a method
+     solves each step to rtol and atol. */
+  int (*begin)(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err);
+  void (*end)(ttb_eval *e);
 };
+
+/* The cubic Hermite interpolant of (x, k1) and (xnew, knew) at theta, the
+   dense output of rk4, newmark and hht (a stepper's dense()). */
+void ttb_hermite_dense(int n, double theta, double h, const double *x, const double *xnew,
+                       const double *k1, const double *knew, const double *work, double *xout);
 
 /* The crossings of the event functions (ttb_integrate.h) during one
    integration, step by step (ttb_events.c): g0 at the step's start, g1 at

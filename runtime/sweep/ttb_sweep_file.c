@@ -71,6 +71,7 @@ static void integrator_line(const ttb_sweep *s, text *t) {
   if (o->method == ttb_bdf)
     add(t, " max-order=%d linear-solver=%s", o->max_order ? o->max_order : TTB_BDF_ORDER,
         ttb_linear_solver_name(o->linear_solver));
+  if (o->method == ttb_hht) add(t, " alpha=%s", ttb_number_text(o->hht_alpha, a, sizeof a));
   if (o->out_dt > 0.0) add(t, " out-dt=%s", ttb_number_text(o->out_dt, a, sizeof a));
   if (o->out_every > 1) add(t, " out-every=%ld", o->out_every);
   if (s->t_end > 0.0) add(t, " t-end=%s", ttb_number_text(s->t_end, a, sizeof a));

@@ -49,6 +49,6 @@ grep -q "unknown linear solver 'klu'" "$tmp/stderr" || { echo "test_cli.sh: no l
 expect 2 run "$tmp/cli_osc.lua" --method bdf --max-order 7
 grep -q "order 1 to 5" "$tmp/stderr" || { echo "test_cli.sh: no max-order message" >&2; fails=$((fails + 1)); }
 expect 2 run "$tmp/cli_osc.lua" --method euler
-grep -q "rk4, dopri5 or bdf" "$tmp/stderr" || { echo "test_cli.sh: unknown method lists no methods" >&2; fails=$((fails + 1)); }
+grep -q "rk4, dopri5, bdf, newmark or hht" "$tmp/stderr" || { echo "test_cli.sh: unknown method lists no methods" >&2; fails=$((fails + 1)); }
 echo "test_cli.sh: $fails failed"
 [ "$fails" -eq 0 ]

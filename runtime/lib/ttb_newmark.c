@@ -1,0 +1,319 @@
+/*
+ * ttb_newmark.c: the newmark and hht methods, the implicit fixed-step
+ * schemes of structural dynamics, for a system in second-order form
+ * x = [q, v], F(t, x) = [v, a(t, q, v)] (ttb_system.second_order), v = q'.
+ *
+ * Newmark's family, in the acceleration form: with a_n the step's starting
+ * (algorithmic) acceleration, the unknown a_{n+1} gives
+ *
+ *     q_{n+1} = q_n + h v_n + h^2 ((1/2 - beta) a_n + beta a_{n+1}),
+ *     v_{n+1} = v_n + h ((1 - gamma) a_n + gamma a_{n+1}),
+ *
+ * and Hilber, Hughes and Taylor's alpha (-1/3 <= alpha <= 0) solves
+ *
+ *     R(a_{n+1}) = a_{n+1} - (1 + alpha) a(t_{n+1}, q_{n+1}, v_{n+1})
+ *                          + alpha a(t_n, q_n, v_n) = 0,
+ *
+ * for a constant mass matrix M exactly HHT's M a_{n+1} + (1 + alpha)
+ * (C v + K q - p)_{n+1} - alpha (C v + K q - p)_n = 0. newmark is average
+ * acceleration, alpha = 0, beta = 1/4, gamma = 1/2 (the trapezoidal rule:
+ * no numerical damping, the period of a mode of frequency omega lengthened
+ * to 2 pi / omega_h with omega_h h = 2 atan(omega h / 2)); hht takes
+ * beta = (1 - alpha)^2 / 4, gamma = 1/2 - alpha: second order,
+ * unconditionally stable, and damping modes with h omega >> 1 towards the
+ * spectral radius (1 + alpha) / (1 - alpha). a_0 = a(t_0, q_0, v_0).
+ *
+ * Newton's iteration on R uses J = I - (1 + alpha)(beta h^2 A_q +
+ * gamma h A_v), A_q = da/dq and A_v = da/dv the lower blocks of the
+ * system's sparse Jacobian, J factorised by KLU (ttb_klu.h) over the union
+ * of the two blocks' patterns and the diagonal. The factorisation is kept
+ * from step to step (modified Newton) and redone, with a new Jacobian, when
+ * the step size changes (the last step, shorter), when the iteration contracts slowly (rate rho =
+ * |da_k| / |da_{k-1}| > 0.3: at once within the step, or at the next step
+ * when the step still converged) or fails. The iterate a_k is accepted when
+ * |da_k| / (1 - rho) <= 0.1, |.| the RMS norm of the increment's effect on
+ * the state, [beta h^2 da, gamma h da], with weights 1 / (atol + rtol
+ * |x_i|): the state and F(t_{n+1}, x_{n+1}) the driver gets are then those
+ * of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9, or 10
+ * iterations) is TTB_ENOCONV.
+ *
+ * The local error estimate of Zienkiewicz and Xie (1991), the difference to
+ * the third-order Taylor expansion of q, e_q = h^2 (beta - 1/6) (a_{n+1} -
+ * a_n), in the RMS norm of dopri5's error test over q, is the step's
+ * estimate; the stats report its largest over the run (err_est_max). The
+ * driver (ttb_integrate.c) does the steps, outputs (cubic Hermite in
+ * between), events and blow-up checks as for rk4; everything here is
+ * allocated once, before the first step.
+ */
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ttb_integrate.h"
+#include "ttb_klu.h"
+#include "ttb_stepper.h"
+
+#define NEWTON_TOL 0.1  /* the accepted iterate's estimated error, in the weighted norm */
+#define RHO_SLOW 0.3    /* a contraction slower than this refactorises */
+#define RHO_DIVERGE 0.9 /* ... and this one with a fresh Jacobian fails */
+#define MAX_ITER 10     /* iterations on one factorisation */
+#define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
+#define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
+                            rounding of t_n + h, which moves h by ~1e-16 a step) */
+
+typedef struct newmark {
+  const char *method;
+  int nq;
+  double alpha, beta, gamma, rtol, atol;
+  ttb_error *err;
+  ttb_klu *klu;
+  int *colptr, *row, *diag; /* J's pattern (nq x nq) and its diagonal's places */
+  int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
+  double *jv, *jval;        /* the system's Jacobian, J */
+  double *a, *an, *da;      /* a_{n+1} iterated, a_n, the increment */
+  double h_fact;            /* the step J was factorised for, 0 before the first */
+  int refresh;              /* refactorise at the next step */
+  long step;                /* steps begun */
+} newmark;
+
+/* J's pattern: column j holds the rows (>= nq, less nq) of the system's
+   columns j (A_q) and nq + j (A_v), and j; the place of every such entry. */
+static int build_pattern(newmark *m, const ttb_sparsity *sp) {
+  const int nq = m->nq;
+  int j, at = 0;
+  for (j = 0; j < nq; j++) {
+    int p = sp->colind[j], q = sp->colind[nq + j], pe = sp->colind[j + 1],
+        qe = sp->colind[nq + j + 1], diag_done = 0;
+    while (p < pe && sp->row[p] < nq) m->pos[p++] = -1;
+    while (q < qe && sp->row[q] < nq) m->pos[q++] = -1;
+    m->colptr[j] = at;
+    for (;;) {
+      int rp = p < pe ? sp->row[p] - nq : INT_MAX, rq = q < qe ? sp->row[q] - nq : INT_MAX;
+      int r = diag_done ? INT_MAX : j;
+      if (rp < r) r = rp;
+      if (rq < r) r = rq;
+      if (r == INT_MAX) break;
+      if (r == j) diag_done = 1, m->diag[j] = at;
+      if (rp == r && ++p < pe && sp->row[p] - nq <= r) return -1; /* rows not ascending */
+      if (rq == r && ++q < qe && sp->row[q] - nq <= r) return -1;
+      if (rp == r) m->pos[p - 1] = at;
+      if (rq == r) m->pos[q - 1] = at;
+      m->row[at++] = r;
+    }
+  }
+  m->colptr[nq] = at;
+  return 0;
+}
+
+static void free_state(newmark *m) {
+  if (!m) return;
+  ttb_klu_free(m->klu);
+  free(m->colptr);
+  free(m->pos);
+  free(m->jv);
+  free(m->a);
+  free(m);
+}
+
+static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
+  const ttb_system *s = e->sys;
+  const ttb_sparsity *sp = s->jac_sparsity;
+  const char *label = ttb_system_label(s);
+  newmark *m;
+  int nq = s->nx / 2, njv, rc;
+  if (!s->second_order || s->nx % 2)
+    return ttb_fail(err, TTB_EINVAL,
+                    "%s is not in second-order form x = [q, q'], F = [q', a(t, q, q')]: method "
+                    "%s integrates only such systems; use --method bdf or dopri5",
+                    label, o->method->name);
+  if (!s->jac || !sp)
+    return ttb_fail(err, TTB_EINVAL,
+                    "%s has no Jacobian: method %s needs one for its Newton iterations; use "
+                    "--method bdf (its Jacobian by differences) or dopri5",
+                    label, o->method->name);
+  if (sp->nrow != s->nx || sp->ncol != s->nx)
+    return ttb_fail(err, TTB_EINVAL, "%s: Jacobian sparsity is %d x %d for %d states", label,
+                    sp->nrow, sp->ncol, s->nx);
+  njv = sp->colind[s->nx];
+  m = calloc(1, sizeof *m);
+  if (m) {
+    m->colptr = malloc(sizeof(int) * ((size_t)nq + 1 + (size_t)njv + (size_t)nq + (size_t)nq));
+    m->pos = malloc(sizeof(int) * ((size_t)njv + 1));
+    m->jv = malloc(sizeof(double) * ((size_t)njv + (size_t)njv + (size_t)nq + 1));
+    m->a = malloc(sizeof(double) * 3 * ((size_t)nq + 1));
+  }
+  if (!m || !m->colptr || !m->pos || !m->jv || !m->a) {
+    free_state(m);
+    return ttb_fail(err, TTB_ENOMEM, "%s: out of memory for method %s", label, o->method->name);
+  }
+  m->row = m->colptr + nq + 1;
+  m->diag = m->row + njv + nq;
+  m->jval = m->jv + njv;
+  m->an = m->a + nq;
+  m->da = m->an + nq;
+  m->method = o->method->name;
+  m->nq = nq;
+  m->alpha = o->method == ttb_hht ? o->hht_alpha : 0.0;
+  m->beta = 0.25 * (1.0 - m->alpha) * (1.0 - m->alpha);
+  m->gamma = 0.5 - m->alpha;
+  m->rtol = o->rtol;
+  m->atol = o->atol;
+  m->err = err;
+  if (build_pattern(m, sp)) {
+    free_state(m);
+    return ttb_fail(err, TTB_EINVAL,
+                    "%s: Jacobian sparsity: the rows of a column are not ascending", label);
+  }
+  if ((rc = ttb_klu_analyze(&m->klu, nq, m->colptr, m->row))) {
+    int nnz = m->colptr[nq];
+    free_state(m);
+    return ttb_fail(err, rc, "%s: method %s: the sparse LU (KLU) refuses the Newton matrix's "
+                    "pattern (%d x %d, %d entries)%s", label, o->method->name, nq, nq, nnz,
+                    rc == TTB_ENOMEM ? ": out of memory" : "");
+  }
+  e->state = m;
+  return 0;
+}
+
+static void nm_end(ttb_eval *e) {
+  free_state(e->state);
+  e->state = NULL;
+}
+
+/* RMS over q and v of the increment's effect [beta h^2 da, gamma h da],
+   weights 1 / (atol + rtol |x_i|). */
+TTB_STATE_LOOPS
+static double increment_norm(const newmark *m, double h, const double *x) {
+  const int nq = m->nq;
+  const double cq = m->beta * h * h, cv = m->gamma * h;
+  double s = 0.0;
+  int i;
+  for (i = 0; i < nq; i++) {
+    double rq = cq * m->da[i] / (m->atol + m->rtol * fabs(x[i]));
+    double rv = cv * m->da[i] / (m->atol + m->rtol * fabs(x[nq + i]));
+    s += rq * rq + rv * rv;
+  }
+  return sqrt(s / (2.0 * nq));
+}
+
+/* xnew = [q_{n+1}, v_{n+1}] of the iterate a. */
+TTB_STATE_LOOPS
+static void predict(const newmark *m, double h, const double *x, double *xnew) {
+  const int nq = m->nq;
+  const double *q = x, *v = x + nq;
+  const double c0 = h * h * (0.5 - m->beta), c1 = h * h * m->beta;
+  const double d0 = h * (1.0 - m->gamma), d1 = h * m->gamma;
+  int i;
+  for (i = 0; i < nq; i++) {
+    xnew[i] = q[i] + h * v[i] + c0 * m->an[i] + c1 * m->a[i];
+    xnew[nq + i] = v[i] + d0 * m->an[i] + d1 * m->a[i];
+  }
+}
+
+/* J from the system's Jacobian at (t, x), factorised. */
+static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
+  const ttb_system *s = e->sys;
+  const ttb_sparsity *sp = s->jac_sparsity;
+  const double cq = (1.0 + m->alpha) * m->beta * h * h, cv = (1.0 + m->alpha) * m->gamma * h;
+  int j, k, rc, col;
+  char name[160];
+  if ((rc = ttb_eval_check(e, t, x))) return rc;
+  e->njac++;
+  if ((rc = s->jac(t, x, NULL, m->jv, s->params))) {
+    e->rc = rc;
+    e->t = t;
+    return TTB_EMODEL;
+  }
+  memset(m->jval, 0, sizeof(double) * (size_t)m->colptr[m->nq]);
+  for (j = 0; j < m->nq; j++) m->jval[m->diag[j]] = 1.0;
+  for (j = 0; j < s->nx; j++) {
+    double c = j < m->nq ? cq : cv;
+    for (k = sp->colind[j]; k < sp->colind[j + 1]; k++)
+      if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
+  }
+  e->nsetup++;
+  m->h_fact = h;
+  m->refresh = 0;
+  if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
+    return ttb_fail(m->err, rc,
+                    "%s: %s: the Newton matrix I - (1 + alpha)(beta h^2 da/dq + gamma h da/dq') "
+                    "is singular at step %ld, t = %.10g s (no usable pivot in the column of %s)",
+                    ttb_system_label(s), m->method, m->step, t,
+                    col >= 0 && col < m->nq ? ttb_system_state_name(s, col, name, sizeof name)
+                                            : "unknown");
+  if (rc)
+    return ttb_fail(m->err, rc, "%s: %s: the sparse LU (KLU) of the Newton matrix failed at "
+                    "step %ld, t = %.10g s%s", ttb_system_label(s), m->method, m->step, t,
+                    rc == TTB_ENOMEM ? ": out of memory" : "");
+  return 0;
+}
+
+/* The Zienkiewicz-Xie estimate of the step just solved (a_{n+1} in m->a). */
+static double error_estimate(const newmark *m, double h, const double *x, const double *xnew) {
+  const double c = h * h * (m->beta - 1.0 / 6.0);
+  double s = 0.0;
+  int i;
+  for (i = 0; i < m->nq; i++) {
+    double r = c * (m->a[i] - m->an[i]) /
+               (m->atol + m->rtol * fmax(fabs(x[i]), fabs(xnew[i])));
+    s += r * r;
+  }
+  return sqrt(s / m->nq);
+}
+
+static int nm_fail_newton(const newmark *m, const ttb_eval *e, double t, double h, int iter,
+                          double rho) {
+  return ttb_fail(m->err, TTB_ENOCONV,
+                  "%s: %s: the Newton iteration failed to converge at step %ld, t = %.10g s, "
+                  "with step size %g (a fresh Jacobian, %d iterations, contraction rate %.3g): "
+                  "the Jacobian may not be the rhs's, or the solution is singular here; try a "
+                  "smaller step, e.g. --dt %g",
+                  ttb_system_label(e->sys), m->method, m->step, t, h, iter, rho, h / 4.0);
+}
+
+static int nm_step(ttb_eval *e, double t, double h, const double *x, const double *k1,
+                   double *xnew, double *knew, double *xerr, double *work) {
+  newmark *m = e->state;
+  const int nq = m->nq;
+  const double *fn = k1 + nq;
+  double norm = 0.0, old = 0.0, rho = 0.0;
+  int i, rc, iter = 0, fresh = 0, need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  (void)xerr, (void)work;
+  if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
+  memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */
+  for (;;) {
+    predict(m, h, x, xnew);
+    if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+    if (need_setup) {
+      if ((rc = setup(m, e, t + h, h, xnew))) return rc;
+      need_setup = 0, fresh = 1, iter = 0, rho = 0.0;
+    }
+    for (i = 0; i < nq; i++)
+      m->da[i] = -(m->a[i] - (1.0 + m->alpha) * knew[nq + i] + m->alpha * fn[i]);
+    ttb_klu_solve(m->klu, m->da);
+    norm = increment_norm(m, h, xnew);
+    if (iter > 0) rho = norm / old;
+    if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
+    if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
+      if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
+      need_setup = 1;
+      continue; /* the same iterate, a new Jacobian */
+    }
+    for (i = 0; i < nq; i++) m->a[i] += m->da[i];
+    old = norm;
+  }
+  if (rho > RHO_SLOW) m->refresh = 1;
+  norm = error_estimate(m, h, x, xnew);
+  if (norm > e->err_est_max) e->err_est_max = norm;
+  memcpy(m->an, m->a, sizeof(double) * (size_t)nq);
+  return 0;
+}
+
+static const ttb_stepper_type newmark_type = {
+    "newmark", 2, 0, 0, nm_step, ttb_hermite_dense, NULL, 0.0, nm_begin, nm_end};
+static const ttb_stepper_type hht_type = {
+    "hht", 2, 0, 0, nm_step, ttb_hermite_dense, NULL, 0.0, nm_begin, nm_end};
+const ttb_stepper_type *const ttb_newmark = &newmark_type;
+const ttb_stepper_type *const ttb_hht = &hht_type;
