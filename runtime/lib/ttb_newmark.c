@@ -33,9 +33,13 @@
  * when the step still converged) or fails. The iterate a_k is accepted when
  * |da_k| / (1 - rho) <= 0.1, |.| the RMS norm of the increment's effect on
  * the state, [beta h^2 da, gamma h da], with weights 1 / (atol + rtol
- * |x_i|): the state and F(t_{n+1}, x_{n+1}) the driver gets are then those
- * of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9, or 10
- * iterations) is TTB_ENOCONV.
+ * |x_i|), da_i counting only beyond a_i's own rounding, 4 eps |a_i|: an
+ * increment below it cannot move a. The rhs's own rounding sets a floor
+ * too: a stiff spring's force k q rounds to k eps |q|, and v_{n+1} to
+ * gamma h k eps |q|, which tolerances below it cannot meet (TTB_ENOCONV,
+ * whose message says so). The state and
+ * F(t_{n+1}, x_{n+1}) the driver gets are those of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9,
+ * or 10 iterations) is TTB_ENOCONV.
  *
  * The local error estimate of Zienkiewicz and Xie (1991), the difference to
  * the third-order Taylor expansion of q, e_q = h^2 (beta - 1/6) (a_{n+1} -
@@ -45,6 +49,7 @@
  * between), events and blow-up checks as for rk4; everything here is
  * allocated once, before the first step.
  */
+#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -59,6 +64,7 @@
 #define RHO_SLOW 0.3    /* a contraction slower than this refactorises */
 #define RHO_DIVERGE 0.9 /* ... and this one with a fresh Jacobian fails */
 #define MAX_ITER 10     /* iterations on one factorisation */
+#define ROUNDING (4.0 * DBL_EPSILON) /* a's own rounding, relative */
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
@@ -182,8 +188,8 @@ static void nm_end(ttb_eval *e) {
   e->state = NULL;
 }
 
-/* RMS over q and v of the increment's effect [beta h^2 da, gamma h da],
-   weights 1 / (atol + rtol |x_i|). */
+/* RMS over q and v of the increment's effect [beta h^2 d, gamma h d], d_i
+   the part of |da_i| beyond a_i's rounding, weights 1 / (atol + rtol |x_i|). */
 TTB_STATE_LOOPS
 static double increment_norm(const newmark *m, double h, const double *x) {
   const int nq = m->nq;
@@ -191,8 +197,9 @@ static double increment_norm(const newmark *m, double h, const double *x) {
   double s = 0.0;
   int i;
   for (i = 0; i < nq; i++) {
-    double rq = cq * m->da[i] / (m->atol + m->rtol * fabs(x[i]));
-    double rv = cv * m->da[i] / (m->atol + m->rtol * fabs(x[nq + i]));
+    double d = fabs(m->da[i]) - ROUNDING * fabs(m->a[i]);
+    double rq = d > 0.0 ? cq * d / (m->atol + m->rtol * fabs(x[i])) : 0.0;
+    double rv = d > 0.0 ? cv * d / (m->atol + m->rtol * fabs(x[nq + i])) : 0.0;
     s += rq * rq + rv * rv;
   }
   return sqrt(s / (2.0 * nq));
@@ -268,9 +275,11 @@ static int nm_fail_newton(const newmark *m, const ttb_eval *e, double t, double 
   return ttb_fail(m->err, TTB_ENOCONV,
                   "%s: %s: the Newton iteration failed to converge at step %ld, t = %.10g s, "
                   "with step size %g (a fresh Jacobian, %d iterations, contraction rate %.3g): "
-                  "the Jacobian may not be the rhs's, or the solution is singular here; try a "
-                  "smaller step, e.g. --dt %g",
-                  ttb_system_label(e->sys), m->method, m->step, t, h, iter, rho, h / 4.0);
+                  "the Jacobian may not be the rhs's, the solution is singular here, or "
+                  "--rtol %g --atol %g ask for more than the rounding of the rhs allows (a "
+                  "stiff spring); try looser tolerances or a smaller step, e.g. --dt %g",
+                  ttb_system_label(e->sys), m->method, m->step, t, h, iter, rho, m->rtol, m->atol,
+                  h / 4.0);
 }
 
 static int nm_step(ttb_eval *e, double t, double h, const double *x, const double *k1,
