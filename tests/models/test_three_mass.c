@@ -12,7 +12,8 @@
  *    a linear system in q'' solved here by Gaussian elimination.
  * 2. The converged answer does not depend on the integrator: RK4 at 1e-3 s
  *    and 1e-4 s and adaptive Dormand–Prince agree; RK4 at the paper's 0.01 s is
- *    close to them.
+ *    close to them; newmark and hht (implicit, second order) approach them
+ *    as h^2, by 4 per halving of the step.
  * 3. As the body and wheel masses go to zero, the beam response per unit
  *    weight tends to that of two constant forces (Mv/2 + Mw) g, a closed
  *    modal solution (superposed one-force solutions, free vibration after the
@@ -178,6 +179,31 @@ static void check_integrators(void) {
   history_free(&paper);
 }
 
+/* newmark and hht against dopri5 at tight tolerances: the difference falls
+   as h^2 from 2e-3 to 2.5e-4 s. */
+static void check_newmark(void) {
+  const double *p = m->param_defaults;
+  const char *method[2] = {"newmark", "hht"};
+  history ref = body_history("dopri5", 0, p);
+  double peak = history_max_abs(&ref);
+  int k, i;
+  for (k = 0; k < 2; k++) {
+    double d[4], h = 2e-3;
+    for (i = 0; i < 4; i++, h /= 2) {
+      history a = body_history(method[k], h, p);
+      d[i] = max_difference(&a, &ref);
+      history_free(&a);
+    }
+    printf("three_mass body displacement, %s at dt 2e-3 .. 2.5e-4 s: max difference to dopri5 / "
+           "peak %.3e %.3e %.3e %.3e (ratios %.3f %.3f %.3f)\n",
+           method[k], d[0] / peak, d[1] / peak, d[2] / peak, d[3] / peak, d[0] / d[1],
+           d[1] / d[2], d[2] / d[3]);
+    for (i = 0; i < 3; i++) CHECK_BETWEEN(d[i] / d[i + 1], 3.5, 4.5);
+    CHECK_NEAR(d[3], 0, 1e-4 * peak);
+  }
+  history_free(&ref);
+}
+
 /* Closed-form midspan deflection under two constant forces P at v t and v t - d. */
 static double two_forces_midspan(const vehicle *s, double P, double t) {
   double w = 0;
@@ -241,6 +267,7 @@ static void check_moving_force_limit(void) {
 int main(void) {
   check_against_newton();
   check_integrators();
+  check_newmark();
   check_moving_force_limit();
   return test_report("three_mass");
 }
