@@ -1,6 +1,10 @@
 /*
  * ttb_static.h: static equilibrium g(q) = 0 of a model by Newton iteration,
- * g and K = dg/dq from the model's static_residual.
+ * g and K = dg/dq from the model's static_residual; K factorised dense (LU
+ * with partial pivoting) for a small model, sparse (KLU over the model's
+ * stiffness pattern) from TTB_STATIC_SPARSE_MIN coordinates on, where a
+ * dense K would cost nq^2 memory and nq^3 / 3 operations a step (a bridge
+ * or track of finite elements: nq of thousands).
  */
 #ifndef TTB_STATIC_H
 #define TTB_STATIC_H
@@ -12,13 +16,21 @@
 extern "C" {
 #endif
 
+/* The smallest model whose K is factorised sparse by default: below it the
+   dense LU is as fast, and the shipped models (ttbi_train: 104) keep their
+   results to the last digit. */
+#define TTB_STATIC_SPARSE_MIN 200
+
 typedef struct ttb_static_opts {
   int max_iter;    /* Newton iterations */
   double step_tol; /* converged when |dq|_inf <= step_tol (1 + |q|_inf) ... */
   double res_tol;  /* ... and |g|_inf <= res_tol (1 + |g(q_start)|_inf) */
+  int sparse_min;  /* K sparse (KLU) from this many coordinates on; 0 =
+                      TTB_STATIC_SPARSE_MIN */
 } ttb_static_opts;
 
-/* 50 iterations, step_tol 1e-10, res_tol 1e-10. */
+/* 50 iterations, step_tol 1e-10, res_tol 1e-10, sparse from
+   TTB_STATIC_SPARSE_MIN coordinates. */
 void ttb_static_defaults(ttb_static_opts *o);
 
 /*

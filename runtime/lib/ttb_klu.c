@@ -63,12 +63,12 @@ static int failed_pivot(const ttb_klu *s, const double *a, double rtol) {
 static int factor_fresh(ttb_klu *s, const double *a, double rtol, int *singular_col) {
   if (s->num) klu_free_numeric(&s->num, &s->common);
   s->num = klu_factor((int *)s->colptr, (int *)s->row, (double *)a, s->sym, &s->common);
-  if (!s->num) return s->common.status == KLU_OUT_OF_MEMORY ? TTB_ENOMEM : TTB_EINVAL;
-  if (s->common.status == KLU_SINGULAR) { /* an exact zero: KLU halts there */
+  if (s->common.status == KLU_SINGULAR) { /* an exact zero pivot: KLU halts there */
     *singular_col = s->common.singular_col;
-    klu_free_numeric(&s->num, &s->common);
+    if (s->num) klu_free_numeric(&s->num, &s->common);
     return TTB_ESINGULAR;
   }
+  if (!s->num) return s->common.status == KLU_OUT_OF_MEMORY ? TTB_ENOMEM : TTB_EINVAL;
   if ((*singular_col = failed_pivot(s, a, rtol)) >= 0) return TTB_ESINGULAR;
   return 0;
 }

@@ -1,4 +1,17 @@
-/* ttb_static.c: Newton iteration for the static equilibrium. */
+/*
+ * ttb_static.c: Newton iteration for the static equilibrium g(t, q) = 0,
+ *
+ *     K(q_k) dq = g(q_k),  q_{k+1} = q_k - dq,  K = dg/dq,
+ *
+ * from the model's static_residual (g and K's values in stiff_sparsity
+ * order), until |dq|_inf <= step_tol (1 + |q|_inf) and |g|_inf <= res_tol
+ * (1 + |g(q_0)|_inf). K is factorised dense (LU with partial pivoting) below
+ * sparse_min coordinates and by KLU over its pattern from there on
+ * (ttb_klu.h, the pattern analysed once); both refuse a pivot |U_kk| <=
+ * 1e-12 of its column's largest entry (KLU: of the row-scaled matrix), and
+ * name that column's coordinate: no restoring force, or one that depends on
+ * the coordinates before it.
+ */
 #include "ttb_static.h"
 
 #include <math.h>
@@ -6,15 +19,15 @@
 #include <string.h>
 
 #include "ttb_dense.h"
+#include "ttb_klu.h"
 
-/* A column of K whose pivot is below this fraction of its own largest entry
-   depends on the columns before it: K is singular there. */
 #define PIVOT_RTOL 1e-12
 
 void ttb_static_defaults(ttb_static_opts *o) {
   o->max_iter = 50;
   o->step_tol = 1e-10;
   o->res_tol = 1e-10;
+  o->sparse_min = TTB_STATIC_SPARSE_MIN;
 }
 
 static double norm_inf(int n, const double *v, int *where) {
@@ -29,7 +42,6 @@ static double norm_inf(int n, const double *v, int *where) {
   return big;
 }
 
-/* Dense column-major K from its CSC values, and each column's largest |entry|. */
 static int residual(const ttb_model *m, const double *p, const double *w, double t,
                     const double *q, double *g, double *kv, ttb_error *err) {
   int rc = m->static_residual(t, q, p, w, g, kv);
@@ -39,13 +51,67 @@ static int residual(const ttb_model *m, const double *p, const double *w, double
   return 0;
 }
 
+/* K's factorisation: dense (a, piv, colmax) or sparse (klu). */
+typedef struct stiffness {
+  const ttb_sparsity *sp;
+  ttb_klu *klu;
+  double *a, *colmax;
+  int *piv;
+} stiffness;
+
+static int stiffness_init(stiffness *k, const ttb_model *m, int sparse, ttb_error *err) {
+  const int n = m->nq;
+  int rc;
+  memset(k, 0, sizeof *k);
+  k->sp = m->stiff_sparsity;
+  if (sparse) {
+    if ((rc = ttb_klu_analyze(&k->klu, n, k->sp->colind, k->sp->row)))
+      return ttb_fail(err, rc, "model %s: static equilibrium: the sparse LU (KLU) refuses the "
+                      "stiffness pattern (%d x %d, %d entries)%s", m->name, n, n,
+                      k->sp->colind[n], rc == TTB_ENOMEM ? ": out of memory" : "");
+    return 0;
+  }
+  k->a = malloc(sizeof(double) * ((size_t)n * (size_t)n + (size_t)n));
+  k->piv = malloc(sizeof(int) * (size_t)n);
+  if (!k->a || !k->piv)
+    return ttb_fail(err, TTB_ENOMEM, "out of memory for a %d x %d stiffness matrix", n, n);
+  k->colmax = k->a + (size_t)n * n;
+  return 0;
+}
+
+static void stiffness_free(stiffness *k) {
+  ttb_klu_free(k->klu);
+  free(k->a);
+  free(k->piv);
+}
+
+/* K from its values kv, factorised: the coordinate without a usable pivot,
+   or -1; TTB_ENOMEM and TTB_EINVAL (KLU) as *rc. */
+static int stiffness_factor(stiffness *k, const double *kv, int *rc) {
+  int col = -1;
+  *rc = 0;
+  if (k->klu) {
+    *rc = ttb_klu_factor(k->klu, kv, PIVOT_RTOL, &col);
+    if (*rc == TTB_ESINGULAR) *rc = 0;
+    return *rc ? -1 : col;
+  }
+  ttb_csc_to_dense(k->sp, kv, k->a, k->colmax);
+  return ttb_lu_factor(k->sp->nrow, k->a, k->piv, k->colmax, PIVOT_RTOL);
+}
+
+static void stiffness_solve(stiffness *k, double *b) {
+  if (k->klu) ttb_klu_solve(k->klu, b);
+  else ttb_lu_solve(k->sp->nrow, k->a, k->piv, b);
+}
+
 int ttb_static_solve(const ttb_model *m, const double *p, const double *w, double t, double *q,
                      const ttb_static_opts *o, int *iterations, ttb_error *err) {
   const int n = m->nq;
   const ttb_sparsity *sp = m->stiff_sparsity;
   ttb_static_opts def;
-  double *g, *kv, *a, *colmax, g0 = 0.0, dqn = HUGE_VAL, gn = HUGE_VAL;
-  int *piv, it, i, rc = 0, where;
+  stiffness k;
+  double *g, *kv, g0 = 0.0, dqn = HUGE_VAL, gn = HUGE_VAL;
+  int it, i, rc = 0, where;
 
   if (!o) ttb_static_defaults(&def), o = &def;
   if (!m->static_residual || !sp)
@@ -54,16 +120,12 @@ int ttb_static_solve(const ttb_model *m, const double *p, const double *w, doubl
   if (sp->nrow != n || sp->ncol != n)
     return ttb_fail(err, TTB_EINVAL, "model %s: stiffness pattern is %d x %d, expected %d x %d",
                     m->name, sp->nrow, sp->ncol, n, n);
-  g = malloc(sizeof(double) * ((size_t)n * (size_t)n + 2 * (size_t)n + (size_t)sp->colind[n]));
-  piv = malloc(sizeof(int) * (size_t)n);
-  if (!g || !piv) {
-    free(g);
-    free(piv);
-    return ttb_fail(err, TTB_ENOMEM, "out of memory for a %d x %d stiffness matrix", n, n);
-  }
-  colmax = g + n;
-  a = colmax + n;
-  kv = a + (size_t)n * n;
+  g = malloc(sizeof(double) * ((size_t)n + (size_t)sp->colind[n]));
+  if (!g) return ttb_fail(err, TTB_ENOMEM, "out of memory for a %d x %d stiffness matrix", n, n);
+  kv = g + n;
+  if ((rc = stiffness_init(&k, m, n >= (o->sparse_min > 0 ? o->sparse_min
+                                                         : TTB_STATIC_SPARSE_MIN), err)))
+    goto done;
 
   for (it = 0;; it++) {
     if ((rc = residual(m, p, w, t, q, g, kv, err))) break;
@@ -78,23 +140,28 @@ int ttb_static_solve(const ttb_model *m, const double *p, const double *w, doubl
                     m->name, it, gn, m->coord_names[where], dqn);
       break;
     }
-    ttb_csc_to_dense(sp, kv, a, colmax);
-    where = ttb_lu_factor(n, a, piv, colmax, PIVOT_RTOL);
+    where = stiffness_factor(&k, kv, &rc);
+    if (rc) {
+      rc = ttb_fail(err, rc, "model %s: static equilibrium: the sparse LU (KLU) of the "
+                    "stiffness matrix failed%s", m->name, rc == TTB_ENOMEM ? ": out of memory" : "");
+      break;
+    }
     if (where >= 0) {
       rc = ttb_fail(err, TTB_ESINGULAR,
                     "model %s: static equilibrium: stiffness matrix K = dg/dq is singular at "
                     "coordinate %s (no restoring force, or one that depends on the coordinates "
                     "before it); start from rest (--from-rest) or restrain it",
-                    m->name, m->coord_names[where]);
+                    m->name, where < n ? m->coord_names[where] : "unknown");
       break;
     }
-    ttb_lu_solve(n, a, piv, g); /* g := K^-1 g = -dq */
+    stiffness_solve(&k, g); /* g := K^-1 g = dq */
     for (i = 0; i < n; i++) q[i] -= g[i];
     dqn = norm_inf(n, g, NULL);
   }
   if (iterations) *iterations = it;
+done:
+  stiffness_free(&k);
   free(g);
-  free(piv);
   return rc;
 }
 

@@ -11,7 +11,8 @@
  *    vanishing speed: ttb_static_solve at t = x_1 / v), H_m = 0 and 30:
  *    a. sum of the contact forces = W;
  *    b. the whole state = the solution of the hand-assembled K(t) q = f_g
- *       (ttbi_hand.c, Gaussian elimination here);
+ *       (ttbi_hand.c, Gaussian elimination here), with K factorised dense
+ *       (ttbi's 56 coordinates, the default) and sparse (KLU, forced);
  *    c. the midspan deflection of each beam = its 4-mode modal static sum
  *       under the model's axle loads P_ks at x_k, the four layers in series
  *       per mode i (rail bending E_r I_r k_i^4 in parallel with the chain
@@ -134,8 +135,12 @@ static void check_crossing(double H_m) {
   double p[ttbi_NP], q[NQ] = {0}, fg[NQ], xs[ttbi_NX] = {0}, xdot[ttbi_NX], y[ttbi_NY], *w;
   ttb_instance *in;
   double worst_modal = 0, worst_state = 0, worst_cf = 0, worst_trunc = 0, worst_track = 0;
+  double worst_sparse = 0, qs[NQ];
+  ttb_static_opts sparse;
   int pos, i, k, side;
   ttbi_spec(&s);
+  ttb_static_defaults(&sparse);
+  sparse.sparse_min = 1;
   s.H_m = H_m;
   ttbi_layout_of(m, &lay);
   ttbi_to_params(&s, m, p);
@@ -144,7 +149,9 @@ static void check_crossing(double H_m) {
   for (pos = 0; pos <= 28; ++pos) {
     double x1 = 2.5 * pos, t = x1 / s.v, xk[4], sumP = 0, qmax = 0;
     for (k = 0; k < 4; ++k) xk[k] = ttbi_wheel_x(&s, k, t);
+    memcpy(qs, q, sizeof q);
     CHECK_INT(ttb_static_solve(m, p, w, t, q, NULL, NULL, &err), TTB_OK);
+    CHECK_INT(ttb_static_solve(m, p, w, t, qs, &sparse, NULL, &err), TTB_OK);
     memcpy(xs, q, sizeof q);
     CHECK_INT(m->rhs(t, xs, p, w, xdot), 0);
     CHECK_INT(m->outputs(t, xs, xdot, p, w, y), 0);
@@ -157,7 +164,9 @@ static void check_crossing(double H_m) {
     for (i = 0; i < NQ; ++i) qmax = fmax(qmax, fabs(fg[i]));
     for (i = 0; i < NQ; ++i) {
       CHECK_NEAR(q[i], fg[i], 1e-9 * qmax);
+      CHECK_NEAR(qs[i], fg[i], 1e-9 * qmax);
       worst_state = fmax(worst_state, fabs(q[i] - fg[i]) / qmax);
+      worst_sparse = fmax(worst_sparse, fabs(qs[i] - fg[i]) / qmax);
     }
 
     for (side = 0; side < 2; ++side) {
@@ -184,7 +193,8 @@ static void check_crossing(double H_m) {
     }
   }
   printf("H_m %g crossing, 29 positions; largest differences relative to w_st: model vs modal "
-         "static %.1e, state vs hand K q = f_g %.1e (of max |q|)\n", H_m, worst_modal, worst_state);
+         "static %.1e, state vs hand K q = f_g %.1e (of max |q|; K sparse: %.1e)\n", H_m,
+         worst_modal, worst_state, worst_sparse);
   if (H_m == 0)
     printf("  model vs closed-form influence line %.2e, bounded by truncation (modes >= 5) "
            "%.2e + track layers %.2e\n", worst_cf, worst_trunc, worst_track);

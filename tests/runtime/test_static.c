@@ -1,7 +1,8 @@
 /*
  * test_static.c: Newton equilibrium of the hanging two-mass chain against its
- * hand solution, a singular stiffness matrix, the dense LU against a known
- * system, and the equilibrium as a rest point of the integrator.
+ * hand solution, a singular stiffness matrix, both with K dense and sparse
+ * (KLU), the dense LU against a known system, and the equilibrium as a rest
+ * point of the integrator.
  */
 #include <stdlib.h>
 #include <string.h>
@@ -16,14 +17,23 @@ static void chain_params(double *p) {
   memcpy(p, test_chain_model.param_defaults, sizeof(double) * 7);
 }
 
+/* K dense (the default for 2 coordinates), or sparse with sparse = 1. */
+static const ttb_static_opts *solver(int sparse) {
+  static ttb_static_opts o;
+  ttb_static_defaults(&o);
+  if (sparse) o.sparse_min = 1;
+  return &o;
+}
+
 /* Defaults: k1 y1 + k3 y1^3 = -g (m1 + m2) = -200 has the root y1 = -0.1
    (100 + 100 = 200), and y2 = y1 - g m2 / k2 = -0.1 - 0.1. */
-static void test_hand_solution(void) {
+static void test_hand_solution(int sparse) {
+  const ttb_static_opts *o = solver(sparse);
   double p[7], q[2] = {0.0, 0.0};
   int iters = 0;
   ttb_error err;
   chain_params(p);
-  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, NULL, &iters, &err), TTB_OK);
+  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, o, &iters, &err), TTB_OK);
   CHECK_NEAR(q[0], -0.1, 1e-12);
   CHECK_NEAR(q[1], -0.2, 1e-12);
   CHECK_BETWEEN(iters, 3, 20); /* nonlinear: more than one Newton step */
@@ -31,7 +41,7 @@ static void test_hand_solution(void) {
   /* linear springs (k3 = 0): y1 = -200 / 1000, y2 = y1 - 80 / 800 */
   p[CHAIN_K3] = 0.0;
   q[0] = q[1] = 0.0;
-  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, NULL, &iters, &err), TTB_OK);
+  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, o, &iters, &err), TTB_OK);
   CHECK_NEAR(q[0], -0.2, 1e-14);
   CHECK_NEAR(q[1], -0.3, 1e-14);
   CHECK_BETWEEN(iters, 1, 2);
@@ -48,12 +58,13 @@ static void test_initial_state(void) {
 }
 
 /* The lower spring removed: nothing holds y_lower. */
-static void test_singular(void) {
+static void test_singular(int sparse) {
+  const ttb_static_opts *o = solver(sparse);
   double p[7], q[2] = {0.0, 0.0};
   ttb_error err;
   chain_params(p);
   p[CHAIN_K2] = 0.0;
-  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, NULL, NULL, &err),
+  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, o, NULL, &err),
             TTB_ESINGULAR);
   CHECK_CONTAINS(err.msg, "coordinate y_lower");
   CHECK_CONTAINS(err.msg, "singular");
@@ -61,7 +72,7 @@ static void test_singular(void) {
   chain_params(p);
   p[CHAIN_K1] = p[CHAIN_K3] = 0.0;
   q[0] = q[1] = 0.0;
-  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, NULL, NULL, &err),
+  CHECK_INT(ttb_static_solve(&test_chain_model, p, NULL, 0.0, q, o, NULL, &err),
             TTB_ESINGULAR);
   CHECK_CONTAINS(err.msg, "coordinate y_lower");
 }
@@ -132,9 +143,11 @@ static void test_rest_point(void) {
 }
 
 int main(void) {
-  test_hand_solution();
+  test_hand_solution(0);
+  test_hand_solution(1);
   test_initial_state();
-  test_singular();
+  test_singular(0);
+  test_singular(1);
   test_no_convergence();
   test_lu();
   test_rest_point();
