@@ -131,8 +131,9 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
   int nq = s->nx / 2, njv, rc;
   if (!s->second_order || s->nx % 2)
     return ttb_fail(err, TTB_EINVAL,
-                    "%s is not in second-order form x = [q, q'], F = [q', a(t, q, q')]: method "
-                    "%s integrates only such systems; use --method bdf or dopri5",
+                    "%s: method %s integrates a system in second-order form x = [q, q'], F = "
+                    "[q', a(t, q, q')] (a model's own), and this one is not (a fit's "
+                    "forward-sensitivity system, say); use method bdf or dopri5",
                     label, o->method->name);
   if (!s->jac || !sp)
     return ttb_fail(err, TTB_EINVAL,

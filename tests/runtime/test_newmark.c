@@ -392,7 +392,7 @@ static void test_refusals(void) {
   opts(&o, ttb_hht, 0.01);
   sys.second_order = 0;
   CHECK_INT(ttb_integrate(&sys, 0.0, x0, 1.0, &o, keep, &r, NULL, &err), TTB_EINVAL);
-  CHECK_CONTAINS(err.msg, "not in second-order form");
+  CHECK_CONTAINS(err.msg, "test system: method hht integrates a system in second-order form");
   sys.second_order = 1;
   sys.jac = NULL;
   CHECK_INT(ttb_integrate(&sys, 0.0, x0, 1.0, &o, keep, &r, NULL, &err), TTB_EINVAL);
