@@ -5,7 +5,8 @@
  *
  * from the model's static_residual (g and K's values in stiff_sparsity
  * order), until |dq|_inf <= step_tol (1 + |q|_inf) and |g|_inf <= res_tol
- * (1 + |g(q_0)|_inf). K is factorised dense (LU with partial pivoting) below
+ * (1 + |g(q_0)|_inf) or below the residual's own rounding (rounding_level). K is
+ * factorised dense (LU with partial pivoting) below
  * sparse_min coordinates and by KLU over its pattern from there on
  * (ttb_klu.h, the pattern analysed once); both refuse a pivot |U_kk| <=
  * 1e-12 of its column's largest entry (KLU: of the row-scaled matrix), and
@@ -14,6 +15,7 @@
  */
 #include "ttb_static.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -104,6 +106,22 @@ static void stiffness_solve(stiffness *k, double *b) {
   else ttb_lu_solve(k->sp->nrow, k->a, k->piv, b);
 }
 
+/* The residual's own rounding at q: 1000 eps max_i sum_j |K_ij q_j|, the
+   error of the largest sum a row of K q adds up (a stiff finite-element
+   substructure, entries of 1e11 N/m times displacements of 1e-2 m, cannot
+   balance its forces closer than some 1e-4 N). */
+static double rounding_level(const ttb_sparsity *sp, const double *kv, const double *q) {
+  int n = sp->ncol;
+  double *row = calloc((size_t)n, sizeof *row), big = 0.0;
+  if (!row) return 0.0;
+  for (int j = 0; j < n; j++)
+    for (int e = sp->colind[j]; e < sp->colind[j + 1]; e++) row[sp->row[e]] += fabs(kv[e] * q[j]);
+  for (int i = 0; i < n; i++)
+    if (row[i] > big) big = row[i];
+  free(row);
+  return 1e3 * DBL_EPSILON * big;
+}
+
 int ttb_static_solve(const ttb_model *m, const double *p, const double *w, double t, double *q,
                      const ttb_static_opts *o, int *iterations, ttb_error *err) {
   const int n = m->nq;
@@ -131,7 +149,8 @@ int ttb_static_solve(const ttb_model *m, const double *p, const double *w, doubl
     if ((rc = residual(m, p, w, t, q, g, kv, err))) break;
     gn = norm_inf(n, g, &where);
     if (it == 0) g0 = gn;
-    if (dqn <= o->step_tol * (1.0 + norm_inf(n, q, NULL)) && gn <= o->res_tol * (1.0 + g0))
+    if (dqn <= o->step_tol * (1.0 + norm_inf(n, q, NULL)) &&
+        (gn <= o->res_tol * (1.0 + g0) || gn <= rounding_level(sp, kv, q)))
       break;
     if (it == o->max_iter || !(gn <= HUGE_VAL)) {
       rc = ttb_fail(err, TTB_ENOCONV,
