@@ -82,6 +82,7 @@ add_subdirectory(hostile)
 add_subdirectory(check)
 add_subdirectory(irregularity)
 add_subdirectory(bridges)
+add_subdirectory(substructures)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overrides.txt "# as ttb fit writes them\nc = 1234\nv=7\nnot an override\n")
 add_test(NAME cli_set_file_bad_line
   COMMAND ${expect_failure} "overrides.txt:4: expected name=value, got 'notanoverride'"

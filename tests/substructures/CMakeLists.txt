@@ -1,0 +1,8 @@
+# Models with finite-element substructures, generated from their files.
+add_executable(test_fe_models test_fe_models.c)
+target_link_libraries(test_fe_models PRIVATE ttb_app)
+target_include_directories(test_fe_models PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(test_fe_models PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME substructure_models COMMAND test_fe_models)
+set_tests_properties(substructure_models PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
