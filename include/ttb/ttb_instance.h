@@ -162,8 +162,13 @@ int ttb_instance_equilibrium(ttb_instance *in, double t0, ttb_error *err);
  * TTB_EINVAL when o's fixed step is beyond the method's stability limit for
  * the fastest mode (ttb_integrate_check_omega). A model without a mass or
  * stiffness, or whose modes cannot be found (the run then reports why), has
- * nothing to check: 0 with *unstable = 0.
+ * nothing to check: 0 with *unstable = 0; so has a model of more than
+ * TTB_CHECK_MODES_MAX coordinates (a finite-element substructure), whose
+ * dense eigenproblem would cost more than the run: there rk4 meets a step
+ * beyond its limit as a blow-up (TTB_EBLOWUP), and newmark, hht and bdf
+ * have no limit.
  */
+#define TTB_CHECK_MODES_MAX 600
 int ttb_instance_check_modes(const ttb_instance *in, double t0, const ttb_integrate_opts *o,
                              int *unstable, double *omega2_min, ttb_error *err);
 

@@ -15,6 +15,7 @@
 #include "ttb_names.h"
 #include "ttb_plot.h"
 #include "ttb_recorder.h"
+#include "ttb_static.h"
 #include "ttb_summary.h"
 
 #define DEFAULT_OUTPUTS 1000 /* output intervals when none is asked for */
@@ -145,6 +146,55 @@ static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *
   return check_modes(in, o, io, err);
 }
 
+/* The quasi-static response: at every output time t_j (io's out_dt, else
+   DEFAULT_OUTPUTS of them) the static equilibrium q_s(t_j), Newton from
+   q_s(t_{j-1}) (from there in halved steps of time when Newton fails), recorded
+   as x = [q_s, 0] with x' = 0. stats->steps counts
+   the equilibria, stats->nrhs their Newton iterations. */
+static int quasi_static(ttb_instance *in, const ttb_integrate_opts *io, ttb_recorder *r,
+                        ttb_integrate_stats *stats, ttb_error *err) {
+  const ttb_model *m = in->model;
+  double dt = io->out_dt > 0.0 ? io->out_dt : in->t_end / DEFAULT_OUTPUTS;
+  long n = (long)ceil(in->t_end / dt - 1e-9), j;
+  double *x = calloc(2 * (size_t)m->nx, sizeof *x), *xdot = x + m->nx;
+  int rc = 0, it;
+  if (!x) return ttb_fail(err, TTB_ENOMEM, "out of memory for model %s", m->name);
+  memset(stats, 0, sizeof *stats);
+  memcpy(x, in->x0, sizeof(double) * (size_t)m->nq); /* the equilibrium at t = 0 (prepare) */
+  double *back = calloc((size_t)m->nq, sizeof *back), t_prev = 0.0;
+  if (!back) {
+    free(x);
+    return ttb_fail(err, TTB_ENOMEM, "out of memory for model %s", m->name);
+  }
+  for (j = 0; j <= n && rc == 0; j++) {
+    double t = j == n ? in->t_end : j * dt;
+    memcpy(back, x, sizeof(double) * (size_t)m->nq);
+    rc = ttb_static_solve(m, in->p, in->w, t, x, NULL, &it, err);
+    /* a Newton start too far from the new equilibrium (a wheel that would
+       lift off the rail where it was): walk there in halved steps */
+    for (int halves = 1; rc && halves <= 12; halves++) {
+      long k, parts = 1L << halves;
+      memcpy(x, back, sizeof(double) * (size_t)m->nq);
+      for (k = 1, rc = 0; k <= parts && rc == 0; k++)
+        rc = ttb_static_solve(m, in->p, in->w, t_prev + (t - t_prev) * k / parts, x, NULL, &it, err);
+      stats->nrhs += it;
+    }
+    t_prev = t;
+    if (rc) {
+      char what[TTB_ERROR_MAX];
+      snprintf(what, sizeof what, "%s", err->msg);
+      rc = ttb_fail(err, rc, "quasi-static response at t = %g s: %s", t, what);
+      break;
+    }
+    stats->steps++, stats->nrhs += it;
+    stats->t = t;
+    rc = ttb_recorder_output(r, t, x, xdot, err);
+  }
+  free(back);
+  free(x);
+  return rc;
+}
+
 /* Room to reserve for the recorded rows (the history grows beyond it). */
 static long expected_rows(double t_end, const ttb_integrate_opts *io) {
   double rows = io->out_dt > 0.0 ? t_end / io->out_dt + 2 : DEFAULT_OUTPUTS + 2;
@@ -242,6 +292,9 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
   clock_t c0;
 
   if (m->ny == 0) return ttb_fail(err, TTB_EINVAL, "model %s has no outputs", m->name);
+  if (o->quasi_static && o->from_rest)
+    return ttb_fail(err, TTB_EINVAL, "--quasi-static is a sequence of static equilibria: it "
+                    "cannot start from rest (--from-rest)");
   memset(&r, 0, sizeof r);
   memset(&events, 0, sizeof events);
   if (!(in = ttb_instance_new(m, err))) return TTB_ENOMEM;
@@ -263,16 +316,25 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
   if (rc || (rc = ttb_event_log_init(&events, in, err))) goto done;
   if (events.n) io.events = &events.events;
   if (o->log)
-    fprintf(o->log, "%s: %s from t = 0 to %g s, %s\n", m->name, ttb_stepper_name(io.method),
-            in->t_end, o->from_rest ? "from rest" : "from static equilibrium");
+    fprintf(o->log, "%s: %s from t = 0 to %g s, %s\n", m->name,
+            o->quasi_static ? "quasi-static" : ttb_stepper_name(io.method), in->t_end,
+            o->quasi_static ? "the static equilibrium at every output time"
+            : o->from_rest  ? "from rest"
+                            : "from static equilibrium");
   c0 = clock();
   sys = ttb_instance_system(in);
-  rc = ttb_integrate(&sys, 0.0, in->x0, in->t_end, &io, ttb_recorder_output, &r, &stats, err);
+  if (o->quasi_static)
+    rc = quasi_static(in, &io, &r, &stats, err);
+  else
+    rc = ttb_integrate(&sys, 0.0, in->x0, in->t_end, &io, ttb_recorder_output, &r, &stats, err);
   if (rc) goto done;
   ttb_event_log_finish(&events, in->t_end);
   if (o->log) {
-    fprintf(o->log, "%ld steps, %ld rejected, %ld rhs calls", stats.steps, stats.rejected,
-            stats.nrhs);
+    if (o->quasi_static)
+      fprintf(o->log, "%ld static equilibria, %ld Newton iterations", stats.steps, stats.nrhs);
+    else
+      fprintf(o->log, "%ld steps, %ld rejected, %ld rhs calls", stats.steps, stats.rejected,
+              stats.nrhs);
     if (stats.njac) fprintf(o->log, ", %ld Jacobians, %ld factorisations", stats.njac,
                             stats.nsetup);
     if (io.method == ttb_newmark || io.method == ttb_hht)

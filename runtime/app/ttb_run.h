@@ -23,6 +23,9 @@ typedef struct ttb_run_opts {
   double t_end;             /* 0: the model's duration(p) */
   const char *out_dir;      /* created if missing */
   int from_rest;            /* start from x = 0 instead of the static equilibrium */
+  int quasi_static;         /* no integration: the static equilibrium at every output
+                               time (the loads where they are then; no inertia, no
+                               damping, no speed effects), e.g. the divisor of a DAF */
   const char *plot;         /* comma-separated outputs to plot; NULL: all */
   int no_plot;              /* write no plot (and remove an older one) */
   const char *comfort;      /* comma-separated car-body accelerations [m/s^2] whose
@@ -39,7 +42,9 @@ void ttb_run_defaults(ttb_run_opts *o);
  * comfort, <name>_comfort.csv (an older one is removed without). Outputs
  * flagged output_relative are recorded as the change from their value at t = 0.
  * Each input profile must cover the positions the model reads it at from
- * t = 0 to the end (ttb_instance_check_inputs).
+ * t = 0 to the end (ttb_instance_check_inputs). With quasi_static the
+ * outputs are those of x = [q_s(t), 0], q'' = 0, q_s(t) the static
+ * equilibrium g(t, q_s) = 0 at each output time (Newton from the last one).
  */
 int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err);
 

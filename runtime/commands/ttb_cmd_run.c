@@ -22,6 +22,9 @@ static const char usage[] =
     "  --t-end T          end time [s] (default: the model's duration)\n"
     "  --out DIR          output directory (default out/)\n"
     "  --from-rest        start from x = 0 instead of the static equilibrium\n"
+    "  --quasi-static     no integration: the static equilibrium at every output time\n"
+    "                     (the loads where they are then, no inertia, no damping), the\n"
+    "                     response a dynamic amplification factor divides by\n"
     "  --plot A,B,...     outputs to plot (default all; none: no plot)\n"
     "  --no-plot          write no plot (an older MODEL.png in OUT is removed)\n"
     "  --comfort A,B,...  judge the passengers' comfort from these car-body vertical\n"
@@ -38,8 +41,9 @@ static int parse(int argc, char **argv, ttb_run_opts *o, ttb_setlist *sets, ttb_
   int i, used;
   for (i = 0; i < argc; i++) {
     const char *a = argv[i];
-    if (strcmp(a, "--from-rest") == 0 || strcmp(a, "--no-plot") == 0) {
-      *(a[2] == 'f' ? &o->from_rest : &o->no_plot) = 1;
+    if (strcmp(a, "--from-rest") == 0 || strcmp(a, "--no-plot") == 0 ||
+        strcmp(a, "--quasi-static") == 0) {
+      *(a[2] == 'f' ? &o->from_rest : a[2] == 'n' ? &o->no_plot : &o->quasi_static) = 1;
       continue;
     }
     if (i + 1 >= argc || strncmp(a, "--", 2) != 0)

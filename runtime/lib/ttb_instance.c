@@ -126,6 +126,7 @@ int ttb_instance_check_modes(const ttb_instance *in, double t0, const ttb_integr
   *unstable = 0;
   *omega2_min = 0.0;
   if (!m->mass || !m->static_residual || !m->stiff_sparsity || m->nq == 0) return 0;
+  if (m->nq > TTB_CHECK_MODES_MAX) return 0; /* a dense eigenproblem of O(nq^3): see the header */
   if (!(omega2 = malloc(sizeof(double) * (size_t)m->nq)))
     return ttb_fail(err, TTB_ENOMEM, "model %s: out of memory for its modes", m->name);
   if (ttb_modes(m, in->p, in->w, t0, in->x0, NULL, m->nq, omega2, NULL, &ignored) == 0) {
