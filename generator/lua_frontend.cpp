@@ -821,6 +821,20 @@ int l_substructure(lua_State *L) {
     }
   }
   lua_pop(L, 2);
+  // the properties at the parameters' defaults, checked by the runtime's own rules
+  {
+    ttb_sub_props pr;
+    double *v = reinterpret_cast<double *>(&pr);
+    exmap defaults = default_values(f.model);
+    for (int j = 0; j < kSubProps; ++j) {
+      ex e = sub.props[j].subs(defaults, subs_options::no_pattern).evalf();
+      v[j] = is_a<numeric>(e) && ex_to<numeric>(e).is_real() ? ex_to<numeric>(e).to_double() : NAN;
+    }
+    ttb_sub *chk = ttb_sub_new(&sp, &err);
+    int bad = chk ? ttb_sub_check(chk, &pr, &err) : -1;
+    ttb_sub_free(chk);
+    if (bad) fail(L, what + " at the parameters' defaults: " + err.msg);
+  }
   sub.where = place(L);
   f.model.subs.push_back(sub);
   lua_pushinteger(L, lua_Integer(f.model.subs.size() - 1));

@@ -32,6 +32,9 @@ extern "C" {
 
 #define TTB_MODEL_ABI 6 /* bumped whenever this struct changes */
 
+/* precompute's return for a substructure property out of its range. */
+#define TTB_PRECOMPUTE_PROPERTY (-2)
+
 typedef struct ttb_sparsity {
   int nrow, ncol;
   const int *colind; /* ncol + 1 entries */
@@ -92,7 +95,9 @@ typedef struct ttb_model {
   /* Default end time of a run for parameters p; NULL when the model names none. */
   int (*duration)(const double *p, double *t_end);
   /* Fill w from p. Returns 1 + k when the constant mass matrix is not positive
-     definite, k being the coordinate whose pivot failed. */
+     definite, k being the coordinate whose pivot failed;
+     TTB_PRECOMPUTE_PROPERTY when a substructure's property is not finite or
+     a stiffness or damping is negative (ttb_subsys.h). */
   int (*precompute)(const double *p, double *w);
   /* xdot = F(t, x). A state-dependent mass matrix that is not positive definite
      at x returns 1 + k, k the coordinate whose pivot failed. */

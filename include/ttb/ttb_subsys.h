@@ -75,8 +75,10 @@ void ttb_subsys_init(ttb_subsys *s);
 void ttb_subsys_free(ttb_subsys *s);
 
 /* The descriptor's functions (ttb_model.h), composed. precompute returns
-   1 + k for coordinate k whose mass is not positive, -1 for a property of a
-   substructure that is not finite or negative (ttb_subsys_check names it). */
+   1 + k for coordinate k whose mass is not positive, TTB_PRECOMPUTE_PROPERTY
+   (ttb_model.h) for a property of a substructure that is not finite or a
+   stiffness or damping that is negative, -1 when the layout could not be
+   built at load. */
 int ttb_subsys_precompute(const ttb_subsys *s, const double *p, double *w);
 int ttb_subsys_rhs(const ttb_subsys *s, double t, const double *x, const double *p,
                    const double *w, double *xdot);

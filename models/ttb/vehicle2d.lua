@@ -1,6 +1,6 @@
 -- A rail vehicle in the vertical plane (docs/substructures.md "The coach"):
 -- car body (bounce r_c, pitch theta_c), two bogies (r_bj, theta_bj), four
--- wheels (r_wk), all upward, over one rail line at the front position
+-- wheels (r_wk, their heights over the profile y_wk), all upward, over one rail line at the front position
 -- x_front(t), as one rail of a symmetric vehicle on a symmetric track carries
 -- it (the masses, inertias and springs are the vehicle's halves).
 --
@@ -20,7 +20,10 @@
 --                 delta_0 = (Q0 / C_H)^(2/3) the static compression (Q0 the
 --                 static wheel load) so that the wheels start in contact.
 -- Gravity on every body. Coordinates count from the unloaded springs; the
--- runtime starts from the static equilibrium.
+-- runtime starts from the static equilibrium. A wheel's coordinate counts
+-- from the profile under it, its height r_w = y_wk + zeta(x_k) (a change
+-- of variables, the same motion): at y = 0 every wheel touches the rail,
+-- where the equilibrium's Newton iteration starts.
 local vehicle2d = {}
 
 -- opts: prefix (""), front, g, rail (an object with :w(x)), zeta (a function
@@ -55,11 +58,12 @@ function vehicle2d.new(opts)
     spring(p.k_s, p.c_s, r_c + xb * th_c - r_b)
     for _, xw in ipairs { p.l_w, -p.l_w } do
       k = k + 1
-      local r_w = coord(pre .. "r_w" .. k, "m", "wheel " .. k .. " bounce (up)")
+      local x = opts.front - (p.l_b - xb) - (p.l_w - xw)
+      local y_w = coord(pre .. "r_w" .. k, "m", "wheel " .. k .. " bounce (up) over the profile")
+      local r_w = y_w + zeta(x) -- the wheel's height
       kinetic(p.m_w * dot(r_w) ^ 2 / 2)
       gravity(g, { { p.m_w, r_w } })
       spring(p.k_p, p.c_p, r_b + xw * th_b - r_w)
-      local x = opts.front - (p.l_b - xb) - (p.l_w - xw)
       local delta = opts.rail:w(x) + zeta(x) - r_w + delta_0
       if opts.contact == "hertz" then
         potential(p.k_H * delta ^ 2 / 2)

@@ -55,6 +55,10 @@ int ttb_model_fail(ttb_error *err, const ttb_model *m, const char *fn, int rc,
     return ttb_fail(err, TTB_EMODEL,
                     "model %s: %s %s: mass matrix not positive definite at coordinate %s",
                     m->name, fn, context, m->coord_names[rc - 1]);
+  if (rc == TTB_PRECOMPUTE_PROPERTY)
+    return ttb_fail(err, TTB_EMODEL,
+                    "model %s: %s %s: a property of its substructure is not a finite number, "
+                    "or a stiffness or damping is negative", m->name, fn, context);
   return ttb_fail(err, TTB_EMODEL, "model %s: %s %s: failed with code %d", m->name, fn,
                   context, rc);
 }

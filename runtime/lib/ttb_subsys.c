@@ -331,7 +331,7 @@ int ttb_subsys_precompute(const ttb_subsys *s, const double *p, double *w) {
     memcpy(&pr, props + (size_t)np * (size_t)k, sizeof pr);
     rc = ttb_sub_assemble(s->built->sub[k], &pr, w + s->built->wat[k]);
     if (rc > 0) return s->built->at[k] + rc; /* 1 + the coordinate */
-    if (rc < 0) return -1;
+    if (rc < 0) return TTB_PRECOMPUTE_PROPERTY;
   }
   return 0;
 }
