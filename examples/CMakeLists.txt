@@ -114,3 +114,11 @@ endif()
 # that a clean clone's suite does not end waiting on them one by one.
 set_tests_properties(example_approach_abutments example_approach_vcr example_two_span
   example_ttbi_study PROPERTIES COST 1000)
+
+# fe_track.sh: a coach over 200 m of finite-element track with a bridge
+# (models/fe_coach.lua generated with ttbgen and loaded), its plots and DAF.
+add_test(NAME example_fe_track
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE} TTB=$<TARGET_FILE:ttb>
+    TTB_LIB=${CMAKE_SOURCE_DIR}/models
+    sh -c "dir=$0 && rm -rf \"$dir\" && \"$1\" \"$dir\" && cd \"$dir\" && for f in dynamic/fe_coach.png dynamic/fe_coach.csv static/fe_coach.csv daf.txt; do test -s \"$f\" || { echo \"missing $dir/$f\"; exit 1; }; done"
+    ${CMAKE_CURRENT_BINARY_DIR}/out/fe_track ${CMAKE_CURRENT_SOURCE_DIR}/fe_track.sh)
