@@ -6,3 +6,7 @@ target_compile_definitions(test_fe_models PRIVATE TEST_DIR="${CMAKE_CURRENT_SOUR
 add_test(NAME substructure_models COMMAND test_fe_models)
 set_tests_properties(substructure_models PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+add_test(NAME substructure_cli
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(substructure_cli PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
