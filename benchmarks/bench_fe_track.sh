@@ -74,10 +74,9 @@ echo
 echo "== convergence of the deck's midspan response (165.6 m)"
 printf "%-10s %-8s %16s %14s\n" "rail elem" "dt [ms]" "|a|max [m/s^2]" "|w|max [m]"
 for rail in 1 2 4; do
-  for dt in 1e-3 5e-4; do
-    set -- $(run --dt $dt --arg RAIL=$rail)
-    printf "%-10s %-8s %16s %14s\n" "$(echo "scale=3; 0.6 / $rail" | bc) m" \
-      "$(echo "$dt * 1000" | bc)" "$3" "$4"
+  for ms in 1 0.5; do
+    set -- $(run --dt "$(echo "$ms / 1000" | bc -l)" --arg RAIL=$rail)
+    printf "%-10s %-8s %16s %14s\n" "$(echo "scale=3; 0.6 / $rail" | bc) m" "$ms" "$3" "$4"
   done
 done
 

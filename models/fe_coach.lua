@@ -11,7 +11,7 @@
 -- layout LAYOUT: 0 "bed" (sleeper - ballast spring - ballast mass - deck
 -- spring k_d - deck), 1 "spring" (sleeper - ballast spring - deck), 2
 -- "lumped" (as 1, the ballast mass lumped on the deck). The deck (per rail):
--- E I, mu, in elements of l_s / DECK, pinned at both ends, Rayleigh damping
+-- E I, mu, a node under every sleeper, pinned at both ends, Rayleigh damping
 -- zeta_d at its first frequency and at 30 Hz; the rail's Rayleigh damping
 -- zeta_r at 50 and 500 Hz.
 -- Vehicle (ttb.vehicle2d, the coach's halves): car body, two bogies, four
@@ -32,14 +32,13 @@ local APPROACH = arg("APPROACH", 51.6, "track before the bridge [m]")
 local SPAN = arg("SPAN", 50.1, "the bridge's span [m]")
 local AFTER = arg("AFTER", 63.9, "track after the bridge [m]")
 local RAIL = arg("RAIL", 2, "rail elements per sleeper bay (0.3 m elements at 2)")
-local DECK = arg("DECK", 1, "deck elements per sleeper bay")
 local LAYOUT = arg("LAYOUT", 0, "over the bridge: 0 bed, 1 spring, 2 lumped ballast")
-for _, a in ipairs { { "RAIL", RAIL }, { "DECK", DECK }, { "LAYOUT", LAYOUT } } do
+for _, a in ipairs { { "RAIL", RAIL }, { "LAYOUT", LAYOUT } } do
   if math.type(a[2]) ~= "integer" or a[2] < 0 or a[2] > 64 then
     fail("argument " .. a[1] .. ": a whole number from 0 to 64")
   end
 end
-if RAIL < 1 or DECK < 1 or LAYOUT > 2 then fail("RAIL, DECK >= 1 and LAYOUT 0, 1 or 2") end
+if RAIL < 1 or LAYOUT > 2 then fail("RAIL >= 1 and LAYOUT 0, 1 or 2") end
 local l_s = 0.6
 local x_b = APPROACH + SPAN + AFTER
 
