@@ -26,6 +26,10 @@ struct ttb_subsys_built {
   int *nline;      /* lines per substructure */
   /* the whole Jacobian and stiffness patterns (arrays owned) */
   int *jcol, *jrow, *scol, *srow;
+  /* per substructure, per entry e of its K pattern, the places in the whole
+     Jacobian of -Minv K (row u_i'', column u_j) and -Minv C (column u_j'), and
+     per DOF j the place of the 1 in (u_j, u_j'); in the stiffness, K's place */
+  long **kmap, **cmap, **imap, **smap;
   char **names;    /* nq - ng owned names */
 };
 
@@ -193,6 +197,16 @@ void ttb_subsys_free(ttb_subsys *s) {
     for (int l = 0; l < lines; ++l) free(b->line_dofs[l]);
   if (b->names)
     for (int i = 0; i < s->nq - s->ng; ++i) free(b->names[i]);
+  for (int k = 0; k < s->nsub; ++k) {
+    if (b->kmap) free(b->kmap[k]);
+    if (b->cmap) free(b->cmap[k]);
+    if (b->imap) free(b->imap[k]);
+    if (b->smap) free(b->smap[k]);
+  }
+  free(b->kmap);
+  free(b->cmap);
+  free(b->imap);
+  free(b->smap);
   free(b->names);
   free(b->line_dofs);
   free(b->nline);
@@ -255,7 +269,30 @@ static int build(ttb_subsys *s) {
       s->coord_units[q] = ttb_sub_dof_unit(b->sub[k], i);
       s->coord_descr[q] = "";
     }
-  return jac_pattern(s) || stiff_pattern(s) ? -1 : 0;
+  if (jac_pattern(s) || stiff_pattern(s)) return -1;
+  b->kmap = calloc((size_t)s->nsub, sizeof *b->kmap);
+  b->cmap = calloc((size_t)s->nsub, sizeof *b->cmap);
+  b->imap = calloc((size_t)s->nsub, sizeof *b->imap);
+  b->smap = calloc((size_t)s->nsub, sizeof *b->smap);
+  if (!b->kmap || !b->cmap || !b->imap || !b->smap) return -1;
+  for (int k = 0; k < s->nsub; ++k) {
+    const ttb_sparsity *kp = ttb_sub_pattern(b->sub[k]);
+    size_t nnz = (size_t)kp->colind[kp->ncol] + 1;
+    int a = b->at[k], nq = s->nq;
+    if (!(b->kmap[k] = malloc(nnz * sizeof(long))) || !(b->cmap[k] = malloc(nnz * sizeof(long))) ||
+        !(b->smap[k] = malloc(nnz * sizeof(long))) ||
+        !(b->imap[k] = malloc(((size_t)kp->ncol + 1) * sizeof(long))))
+      return -1;
+    for (int j = 0; j < kp->ncol; ++j) {
+      b->imap[k][j] = find(s->jac->colind, s->jac->row, nq + a + j, a + j);
+      for (int e = kp->colind[j]; e < kp->colind[j + 1]; ++e) {
+        b->kmap[k][e] = find(s->jac->colind, s->jac->row, a + j, nq + a + kp->row[e]);
+        b->cmap[k][e] = find(s->jac->colind, s->jac->row, nq + a + j, nq + a + kp->row[e]);
+        b->smap[k][e] = find(s->stiff->colind, s->stiff->row, a + j, a + kp->row[e]);
+      }
+    }
+  }
+  return 0;
 }
 
 void ttb_subsys_init(ttb_subsys *s) {
@@ -356,14 +393,9 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
   const ttb_sparsity *cj = s->core_jac, *lj = s->lam_jac;
   const int *col = s->jac->colind, *row = s->jac->row;
   double xc[nc + 1], xcd[2 * ng + 1], lam[nz + 1], pos[nz + 1];
-  double *jc = malloc(sizeof(double) * ((size_t)cj->colind[cj->ncol] + 1));
-  double *dl = malloc(sizeof(double) * ((size_t)nz * (size_t)nc + 1));
-  int rc = (!jc || !dl) ? -1 : core_state(s, t, x, NULL, p, w, xc, pos);
-  if (rc || (rc = s->core_jac_x(t, xc, p, w, xcd, jc, lam, dl))) {
-    free(jc);
-    free(dl);
-    return rc;
-  }
+  double jc[cj->colind[cj->ncol] + 1], dl[nz * nc + 1]; /* the core's: small */
+  int rc = core_state(s, t, x, NULL, p, w, xc, pos);
+  if (rc || (rc = s->core_jac_x(t, xc, p, w, xcd, jc, lam, dl))) return rc;
   if (xdot) {
     memcpy(xdot, xcd, sizeof(double) * (size_t)ng);
     memcpy(xdot + nq, xcd + ng, sizeof(double) * (size_t)ng);
@@ -388,13 +420,12 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
     const ttb_sub *sub = s->built->sub[k];
     const ttb_sparsity *kp = ttb_sub_pattern(sub);
     const double *mk = sub_w(s, w, k, TTB_SUB_MINVK), *mc = sub_w(s, w, k, TTB_SUB_MINVC);
-    int at = s->built->at[k];
+    const long *km = s->built->kmap[k], *cm = s->built->cmap[k], *im = s->built->imap[k];
     for (int j = 0; j < kp->ncol; ++j) {
-      jac[find(col, row, nq + at + j, at + j)] = 1.0;
+      jac[im[j]] = 1.0;
       for (int e = kp->colind[j]; e < kp->colind[j + 1]; ++e) {
-        int r = nq + at + kp->row[e];
-        jac[find(col, row, at + j, r)] -= mk[e];
-        jac[find(col, row, nq + at + j, r)] -= mc[e];
+        jac[km[e]] -= mk[e];
+        jac[cm[e]] -= mc[e];
       }
     }
   }
@@ -429,8 +460,6 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
         }
       }
     }
-  free(jc);
-  free(dl);
   return 0;
 }
 
@@ -472,10 +501,9 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   int ng = s->ng, nz = s->nz, nc = ng + nz, nq = s->nq;
   const ttb_sparsity *cs = s->core_stiff, *ls = s->lam_stiff;
   double qc[2 * ng + nz + 1], pos[nz + 1], lam[nz + 1], gc[ng + 1];
-  double *kc = malloc(sizeof(double) * ((size_t)cs->colind[cs->ncol] + 1));
-  double *dl = malloc(sizeof(double) * ((size_t)nz * (size_t)nc + 1));
-  int rc = (!kc || !dl) ? -1 : 0;
-  if (!rc) {
+  double kc[cs->colind[cs->ncol] + 1], dl[nz * nc + 1]; /* the core's: small */
+  int rc = 0;
+  {
     /* the core reads q at rest: velocities and the points' rates zero */
     memcpy(qc, q, sizeof(double) * (size_t)ng);
     memset(qc + ng, 0, sizeof(double) * (size_t)ng);
@@ -489,11 +517,7 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   }
   /* core_static reads z from q[2 ng ..]: qc is laid out so */
   if (!rc) rc = s->core_static(t, qc, p, w, gc, kc, lam, dl);
-  if (rc) {
-    free(kc);
-    free(dl);
-    return rc;
-  }
+  if (rc) return rc;
   int dof[4], dof2[4];
   double N[4], N2[4];
   if (g) {
@@ -529,10 +553,8 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
     for (int k = 0; k < s->nsub; ++k) {
       const ttb_sparsity *kp = ttb_sub_pattern(s->built->sub[k]);
       const double *kv = sub_w(s, w, k, TTB_SUB_K);
-      int at = s->built->at[k];
-      for (int j = 0; j < kp->ncol; ++j)
-        for (int e = kp->colind[j]; e < kp->colind[j + 1]; ++e)
-          K[find(col, row, at + j, at + kp->row[e])] += kv[e];
+      const long *sm = s->built->smap[k];
+      for (int e = 0; e < kp->colind[kp->ncol]; ++e) K[sm[e]] += kv[e];
     }
     for (int c = 0; c < nc; ++c)
       for (int e = ls->colind[c]; e < ls->colind[c + 1]; ++e) {
@@ -562,7 +584,5 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
         }
       }
   }
-  free(kc);
-  free(dl);
   return 0;
 }
