@@ -11,7 +11,10 @@
  * M diagonal (lumped: HRZ for the Hermite elements, mu l / 2 on each w and
  * mu l^3 / 78 on each theta; point masses as they are), K and C sparse with
  * one pattern (C = a M + b K per component, Rayleigh, plus the discrete
- * dampers parallel to their springs), f_g = -g M e_w its weight (e_w: 1 on
+ * dampers parallel to their springs; a component is the rail, a deck or a
+ * beam, its M its elements' and, TTB_DECK_LUMPED, the ballast lumped on the
+ * deck, which moves with it; sleepers and ballast masses are damped by
+ * their dampers alone), f_g = -g M e_w its weight (e_w: 1 on
  * every vertical DOF), r the forces of the rest of the model on it: point
  * forces f at positions x on one of its lines, spread by the shape
  * functions, r += f N^(order)(x).
@@ -24,7 +27,8 @@
  * Layout (all numbers, fixed when the model is generated: its DOF count and
  * patterns are then known): the rail runs over [x_a, x_b] in Hermite cubic
  * Euler-Bernoulli elements, rail_per_bay elements per sleeper bay, sleepers at
- * x_a + sleeper_offset + j l_s while inside [x_a, x_b]; each sleeper
+ * x_a + sleeper_offset + j l_s while inside [x_a, x_b] (one within 1e-9 l_s
+ * of x_b is at x_b); each sleeper
  * is a point mass m_s on a rail pad (k_p, c_p) under the rail node there;
  * under each sleeper the ballast: a point mass m_b on the sleeper's ballast
  * spring (k_b, c_b), on the subgrade (k_f, c_f) to the ground, and tied to
@@ -37,13 +41,26 @@
  *                    lumped on the deck node under the sleeper
  * the deck itself Hermite elements (EI, mu per length, Rayleigh a, b) with a
  * node under every sleeper and at every support, pinned at its supports.
+ * A sleeper is on a deck when its position lies in [from, to]; decks lie
+ * in order along the line, apart, each carrying a sleeper at least. Shear
+ * springs join neighbouring ballast masses on the same ground only (both
+ * on the subgrade, or both on one deck's bed), never across a deck's end.
+ * A spring or a mass on a held DOF (a sleeper over a support) rests on the
+ * support. The rail's end pieces (before the first sleeper, after the
+ * last) have ceil(length / (l_s / rail_per_bay)) equal elements: a piece
+ * much shorter than l_s / rail_per_bay makes a short, stiff element (a
+ * high natural frequency); choose sleeper_offset and x_b to avoid one.
  * Rail ends: free, pinned (w = 0) or fixed (w = theta = 0).
  * A beam: [x_a, x_b] over supports at x_a, inner[], x_b (pinned), elements
  * per span, EI, mu, Rayleigh a, b.
  *
  * DOF order: the rail's (w, theta) node by node, then sleepers, ballast, then
  * each deck's (w, theta) node by node (a beam: its nodes only). Held DOFs
- * (pinned or fixed) are not unknowns.
+ * (pinned or fixed) are not unknowns. Nodes are numbered from 0 along their
+ * line (held ones too), sleepers from 0 along the track, a ballast mass as
+ * the sleeper above it, decks from 1: "rail_w_<node>", "rail_theta_<node>",
+ * "sleeper_<j>", "ballast_<j>", "deck<k>_w_<node>", "deck<k>_theta_<node>",
+ * "beam_w_<node>", "beam_theta_<node>".
  *
  * Thread safety: a ttb_sub is read only after ttb_sub_new; every kernel may
  * run concurrently on one ttb_sub with different work arrays.
@@ -120,7 +137,8 @@ typedef struct ttb_sub ttb_sub;
 
 /* The layout of s: nodes, DOFs, the pattern of K and C. TTB_EINVAL naming
    the item for a layout that is not one (ends not increasing, a deck outside
-   the line or overlapping another, no sleeper, over 2 000 000 DOFs, ...);
+   the line or overlapping another, no sleeper, a number not finite, elements
+   shorter than 1e-8 of the positions' magnitude, over 2 000 000 DOFs, ...);
    TTB_ENOMEM. */
 ttb_sub *ttb_sub_new(const ttb_sub_spec *s, ttb_error *err);
 void ttb_sub_free(ttb_sub *sub);
@@ -137,7 +155,7 @@ const char *ttb_sub_dof_name(const ttb_sub *sub, int i, char *buf, size_t size);
 const char *ttb_sub_dof_unit(const ttb_sub *sub, int i);
 /* 1 for a vertical displacement (weight acts on it), 0 for a rotation. */
 int ttb_sub_dof_vertical(const ttb_sub *sub, int i);
-/* Line l's ends [m]. */
+/* Line l's ends [m], 0 <= l < ttb_sub_nlines. */
 void ttb_sub_line_range(const ttb_sub *sub, int l, double *from, double *to);
 
 /* Doubles of assembled values (ttb_sub_assemble) in the work array:
@@ -148,18 +166,25 @@ typedef enum ttb_sub_block {
 } ttb_sub_block;
 long ttb_sub_w_offset(const ttb_sub *sub, ttb_sub_block b);
 
-/* Fills w (ttb_sub_nwork doubles) from pr. Returns 1 + i for the first DOF
-   i whose mass is not positive (a negative or zero mass or inertia), 0
-   otherwise; -1 for a property that is not finite or a stiffness or
-   damping that is negative (ttb_sub_check names it). */
+/* Fills w (ttb_sub_nwork doubles) from pr; allocates nothing. Returns 1 + i
+   for the first DOF i whose mass is not positive (a negative or zero mass
+   or inertia), 0 otherwise; -1 for a property that is not finite or a
+   stiffness, damping or added mass (m_b lumped on decks, no ballast DOF
+   being there) that is negative (ttb_sub_check names it). Only the
+   properties the layout uses are read: a beam's g, EI, mu, a, b; a track's
+   rail and sleeper fields and its ndeck decks'. */
 int ttb_sub_assemble(const ttb_sub *sub, const ttb_sub_props *pr, double *w);
-/* TTB_EINVAL naming the property of pr that ttb_sub_assemble refuses. */
+/* TTB_EINVAL naming the property of pr that ttb_sub_assemble refuses, or
+   a mass (mu, m_s, m_b where ballast DOFs exist, a deck's mu) that is not
+   positive; TTB_OK when it assembles. */
 int ttb_sub_check(const ttb_sub *sub, const ttb_sub_props *pr, ttb_error *err);
 
 /* The element of line l under x: up to 4 DOF indices (-1 for a held DOF)
    and the values of the order-th derivative of their shape functions at x;
-   returns the number of DOFs (4), 0 off the line. Binary search over the
-   line's nodes. */
+   returns the number of DOFs (4), 0 off the line (or for a line or order
+   outside 0 .. 2 it does not have). Binary search over the line's nodes;
+   x at a node takes the element to its right (the last node: the last
+   element), where the curvature of neighbouring elements may differ. */
 int ttb_sub_shape(const ttb_sub *sub, int l, int order, double x, int dof[4], double N[4]);
 /* sum_i N_i^(order)(x) u[dof_i]: the line's deflection (order 0), slope
    (1) or curvature (2) at x for the DOF values u (displacements, their
@@ -168,10 +193,12 @@ double ttb_sub_field(const ttb_sub *sub, int l, int order, double x, const doubl
 /* r[dof_i] += f N_i^(order)(x): a point force (order 0) or moment (1). */
 void ttb_sub_spread(const ttb_sub *sub, int l, int order, double x, double f, double *r);
 
-/* udd = Minv (r + f_g - K u - C ud) (r may be NULL: no forces). */
+/* udd = Minv (r + f_g - K u - C ud) (r may be NULL: no forces), in one pass
+   over the pattern; udd must not overlap u, ud or r. */
 void ttb_sub_accel(const ttb_sub *sub, const double *w, const double *u, const double *ud,
                    const double *r, double *udd);
-/* g = K u - f_g - r: the static residual (r may be NULL). */
+/* g = K u - f_g - r: the static residual (r may be NULL); g must not
+   overlap u or r. */
 void ttb_sub_static(const ttb_sub *sub, const double *w, const double *u, const double *r,
                     double *g);
 

@@ -89,9 +89,14 @@ long ttb_sub_entry(const ttb_sub *sub, int i, int j);
 /* The spec checked (ttb_sub_spec.c): TTB_EINVAL naming the item. */
 int ttb_sub_check_spec(const ttb_sub_spec *s, ttb_error *err);
 
+/* TTB_EINVAL: n DOFs (or more) are beyond TTB_SUB_MAX_DOF. */
+int ttb_sub_too_many(ttb_error *err, double n);
+
 /* The sleepers of a track spec s: their number; their positions into p
    (NULL: count only), the last snapped to x_b when within rounding. */
 int ttb_sub_sleepers(const ttb_sub_spec *s, double *p);
+/* Whether position x lies on deck k of s (its ends within TTB_SUB_SNAP l_s). */
+int ttb_sub_on_deck(const ttb_sub_spec *s, int k, double x);
 /* The rail elements of an end piece of length len (<= 0: none). */
 int ttb_sub_piece(const ttb_sub_spec *s, double len);
 

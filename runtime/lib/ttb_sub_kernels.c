@@ -17,9 +17,13 @@
  * x at a node takes the element to its right (the last node: the last
  * element), where the curvature of neighbouring elements may differ.
  *
- * udd = Minv (r + f_g) - (Minv K) u - (Minv C) ud in one pass over the
- * columns of the pattern, udd the accumulator: column j scatters
- * u_j (Minv K)_:j + ud_j (Minv C)_:j.
+ * udd = Minv (r + f_g - K u - C ud) = Minv (r + f_g) - (Minv K) u - (Minv C) ud:
+ * udd starts at Minv (r + f_g), then one pass over the columns of the
+ * pattern, udd the accumulator: column j scatters -(u_j (Minv K)_:j +
+ * ud_j (Minv C)_:j). (The row-scaled blocks save the scaling pass; a
+ * gather over K's rows, K being symmetric, runs no faster: both stream
+ * the same bytes.) The static residual K u - f_g - r likewise, g the
+ * accumulator.
  */
 #include "ttb_sub_data.h"
 

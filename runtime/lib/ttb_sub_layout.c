@@ -126,12 +126,11 @@ static int deck(ttb_sub *sub, const ttb_sub_spec *s, sleepers *sl, int k, char *
 
 /* Which deck each sleeper lies on (-1 none). */
 static void sleeper_decks(const ttb_sub_spec *s, sleepers *sl) {
-  const double tol = TTB_SUB_SNAP * s->l_s;
   int j, k;
   for (j = 0; j < sl->n; j++) {
     sl->deck[j] = -1, sl->deck_node[j] = -1;
     for (k = 0; k < s->ndeck; k++)
-      if (sl->p[j] >= s->deck[k].from - tol && sl->p[j] <= s->deck[k].to + tol) sl->deck[j] = k;
+      if (ttb_sub_on_deck(s, k, sl->p[j])) sl->deck[j] = k;
   }
 }
 
@@ -250,8 +249,7 @@ ttb_sub *ttb_sub_new(const ttb_sub_spec *s, ttb_error *err) {
   rc = s->kind == TTB_SUB_TRACK ? build_track(sub, s) : build_beam(sub, s);
   if (rc) goto nomem;
   if (sub->n > TTB_SUB_MAX_DOF) {
-    ttb_fail(err, TTB_EINVAL, "substructure: %d DOFs, more than %d: fewer elements or a shorter "
-             "line", sub->n, TTB_SUB_MAX_DOF);
+    ttb_sub_too_many(err, sub->n);
     ttb_sub_free(sub);
     return NULL;
   }

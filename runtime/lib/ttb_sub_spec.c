@@ -9,7 +9,9 @@
  * a track has at least 2 per rail node less its 4 held ends, its rail
  * elements being (sleepers - 1) rail_per_bay plus the end pieces', each
  * ceil(length / (l_s / rail_per_bay)); a beam has 2 per node less its
- * supports, nodes = spans x elements + 1.
+ * supports, nodes = spans x elements + 1. Elements shorter than 1e-8 of
+ * the positions' magnitude are refused: their lengths, differences of
+ * positions, would have lost their digits.
  */
 #include <math.h>
 #include <stdio.h>
@@ -30,6 +32,11 @@ int ttb_sub_sleepers(const ttb_sub_spec *s, double *p) {
   }
 }
 
+int ttb_sub_on_deck(const ttb_sub_spec *s, int k, double x) {
+  const double tol = TTB_SUB_SNAP * s->l_s;
+  return x >= s->deck[k].from - tol && x <= s->deck[k].to + tol;
+}
+
 int ttb_sub_piece(const ttb_sub_spec *s, double len) {
   double m = ceil(len / (s->l_s / s->rail_per_bay) - TTB_SUB_SNAP);
   return m > 0 ? (int)m : 0;
@@ -37,9 +44,20 @@ int ttb_sub_piece(const ttb_sub_spec *s, double len) {
 
 static int finite2(double a, double b) { return isfinite(a) && isfinite(b); }
 
-static int too_many(ttb_error *err, double n) {
-  return ttb_fail(err, TTB_EINVAL, "substructure: %.0f DOFs, more than %d: fewer elements or a "
-                  "shorter line", n, TTB_SUB_MAX_DOF);
+/* An element h long at positions up to max(|x_a|, |x_b|) keeps the digits
+   of its length: h above RESOLUTION times that. */
+#define RESOLUTION 1e-8
+static int unresolved(const ttb_sub_spec *s, double h, ttb_error *err) {
+  const double x = fmax(fabs(s->x_a), fabs(s->x_b));
+  if (h > RESOLUTION * x) return 0;
+  return ttb_fail(err, TTB_EINVAL, "substructure: elements of %g m at positions near %g m: "
+                  "their lengths would lose their digits (give elements over %g m)", h, x,
+                  RESOLUTION * x);
+}
+
+int ttb_sub_too_many(ttb_error *err, double n) {
+  return ttb_fail(err, TTB_EINVAL, "substructure: %.0f DOFs or more, beyond %d: fewer elements "
+                  "or a shorter line", n, TTB_SUB_MAX_DOF);
 }
 
 /* Supports of deck or beam `what` (its name in messages): inside (lo, hi),
@@ -62,7 +80,6 @@ static int check_inner(ttb_error *err, const char *what, int ninner, const doubl
 
 static int check_deck(const ttb_sub_spec *s, int k, ttb_error *err) {
   const ttb_sub_deck *d = &s->deck[k];
-  const double tol = TTB_SUB_SNAP * s->l_s;
   char what[32];
   int j, n = ttb_sub_sleepers(s, NULL), on = 0;
   if (!finite2(d->from, d->to))
@@ -82,7 +99,7 @@ static int check_deck(const ttb_sub_spec *s, int k, ttb_error *err) {
     return ttb_fail(err, TTB_EINVAL, "substructure: deck %d: layout %d: give TTB_DECK_BED (%d), "
                     "TTB_DECK_SPRING (%d) or TTB_DECK_LUMPED (%d)", k + 1, (int)d->layout,
                     TTB_DECK_BED, TTB_DECK_SPRING, TTB_DECK_LUMPED);
-  for (j = 0; j < n; j++) on += sleeper_at(s, j) >= d->from - tol && sleeper_at(s, j) <= d->to + tol;
+  for (j = 0; j < n; j++) on += ttb_sub_on_deck(s, k, sleeper_at(s, j));
   if (!on)
     return ttb_fail(err, TTB_EINVAL, "substructure: deck %d [%g, %g] m: no sleeper lies on it "
                     "(it would carry nothing)", k + 1, d->from, d->to);
@@ -109,12 +126,13 @@ static int check_track(const ttb_sub_spec *s, ttb_error *err) {
   if (sleeper_at(s, 0) > s->x_b + TTB_SUB_SNAP * s->l_s)
     return ttb_fail(err, TTB_EINVAL, "substructure: no sleeper on the line [%g, %g] m: the first "
                     "would lie at %g m", s->x_a, s->x_b, s->x_a + s->sleeper_offset);
+  if ((rc = unresolved(s, s->l_s / s->rail_per_bay, err))) return rc;
   /* the rail elements, in doubles: the sleepers may be more than an int */
   bays = floor((span - s->sleeper_offset) / s->l_s + TTB_SUB_SNAP);
   elements = bays * s->rail_per_bay + ttb_sub_piece(s, s->sleeper_offset) +
              ttb_sub_piece(s, span - s->sleeper_offset - bays * s->l_s);
   if (2 * (elements + 1) - 4 + (bays + 1) > TTB_SUB_MAX_DOF)
-    return too_many(err, 2 * (elements + 1) - 4 + (bays + 1));
+    return ttb_sub_too_many(err, 2 * (elements + 1) - 4 + (bays + 1));
   if (s->ndeck < 0 || s->ndeck > TTB_SUB_MAX_BRIDGES)
     return ttb_fail(err, TTB_EINVAL, "substructure: %d decks: give 0 to %d", s->ndeck,
                     TTB_SUB_MAX_BRIDGES);
@@ -124,14 +142,18 @@ static int check_track(const ttb_sub_spec *s, ttb_error *err) {
 }
 
 static int check_beam(const ttb_sub_spec *s, ttb_error *err) {
-  int rc;
+  int rc, i;
   double n;
   if (s->elements < 1)
     return ttb_fail(err, TTB_EINVAL, "substructure: beam: %d elements per span: give 1 or more",
                     s->elements);
   if ((rc = check_inner(err, "beam", s->ninner, s->inner, s->x_a, s->x_b))) return rc;
+  for (i = 0; i <= s->ninner; i++) {
+    const double a = i ? s->inner[i - 1] : s->x_a, b = i < s->ninner ? s->inner[i] : s->x_b;
+    if ((rc = unresolved(s, (b - a) / s->elements, err))) return rc;
+  }
   n = 2 * ((s->ninner + 1.0) * s->elements + 1) - (s->ninner + 2);
-  return n > TTB_SUB_MAX_DOF ? too_many(err, n) : 0;
+  return n > TTB_SUB_MAX_DOF ? ttb_sub_too_many(err, n) : 0;
 }
 
 int ttb_sub_check_spec(const ttb_sub_spec *s, ttb_error *err) {

@@ -549,6 +549,21 @@ static void test_kernels(void) {
   ttb_sub_free(sub);
 }
 
+/* The last sleeper at x_b up to rounding (0.3 + 20 x 0.6 is not 12.3 in
+   doubles) is at x_b: no end piece after it. */
+static void test_snap(void) {
+  ttb_sub_spec s = track_spec(12.3, 0.6, 0.3, 3, TTB_END_FREE);
+  ttb_sub *sub = make(&s);
+  double from, to;
+  /* rail nodes: 1 + 2 (the first end piece) + 20 bays x 3 */
+  CHECK_INT(ttb_sub_ndof(sub), 2 * 63 + 21 + 21);
+  CHECK(dof_named(sub, "sleeper_20") >= 0);
+  CHECK(dof_named(sub, "rail_w_62") >= 0);
+  ttb_sub_line_range(sub, 0, &from, &to);
+  CHECK(from == 0 && to == 12.3);
+  ttb_sub_free(sub);
+}
+
 static void refused(const ttb_sub_spec *s, const char *message) {
   ttb_error err;
   ttb_sub *sub;
@@ -581,12 +596,18 @@ static void test_refused(void) {
   s = decked_spec(), s.x_b = NAN;
   refused(&s, "substructure: line [0, nan] m: its ends must be finite");
   s = decked_spec(), s.rail_per_bay = 100000;
-  refused(&s, "DOFs, more than 2000000");
+  refused(&s, "DOFs or more, beyond 2000000");
   s = decked_spec(), s.ndeck = 9;
   refused(&s, "substructure: 9 decks: give 0 to 8");
+  s = track_spec(0.2, 0.6, 0.3, 3, TTB_END_FREE);
+  refused(&s, "substructure: no sleeper on the line [0, 0.2] m: the first would lie at 0.3 m");
   memset(&s, 0, sizeof s);
   s.kind = TTB_SUB_BEAM, s.x_a = 0, s.x_b = 30, s.elements = 0;
   refused(&s, "substructure: beam: 0 elements per span");
+  s.x_a = 1e6, s.x_b = 1e6 + 1, s.elements = 1000;
+  refused(&s, "substructure: elements of 0.001 m at positions near 1e+06 m");
+  s.x_a = 0, s.x_b = 30, s.elements = 10, s.ninner = 1, s.inner[0] = 31;
+  refused(&s, "substructure: beam: inner support 1 at 31 m does not lie between 0 m");
   /* properties */
   s = decked_spec();
   sub = make(&s);
@@ -620,6 +641,7 @@ int main(void) {
   test_mass();
   test_damping();
   test_kernels();
+  test_snap();
   test_refused();
   return test_report("test_substructure");
 }
