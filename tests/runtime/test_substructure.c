@@ -195,7 +195,8 @@ static void test_static(void) {
             "%.4e m, P h^3/(192 EI) = %.4e m\n", h, node_err / big, miss,
             P * h * h * h / (192 * EI_RAIL));
     CHECK(node_err <= 1e-9 * big);
-    CHECK_NEAR(miss, P * h * h * h / (192 * EI_RAIL), 1e-6 * fabs(P * h * h * h / (192 * EI_RAIL)) + 1e-9 * big);
+    CHECK_NEAR(miss, P * h * h * h / (192 * EI_RAIL),
+               1e-6 * fabs(P * h * h * h / (192 * EI_RAIL)) + 1e-9 * big);
     free(w), free(r), free(u);
     ttb_sub_free(sub);
   }
@@ -204,8 +205,9 @@ static void test_static(void) {
   CHECK_BETWEEN(log(errs[1] / errs[2]) / log(3), 2.95, 3.05);
 }
 
-/* The eigenvalues (ascending) of K phi = lambda M phi of sub, M = Minv^-1. */
-static double *eigenvalues(const ttb_sub *sub, const double *w) {
+/* The eigenvalues (ascending) of K phi = lambda M phi of sub, M = Minv^-1;
+   the modes (M-normalised columns, n x n) into *modes when not NULL. */
+static double *eigenvalues(const ttb_sub *sub, const double *w, double **modes) {
   const int n = ttb_sub_ndof(sub);
   const double *Minv = w + ttb_sub_w_offset(sub, TTB_SUB_MINV);
   double *K = dense(sub, w, TTB_SUB_K, NULL), *M = calloc((size_t)n * n, sizeof *M);
@@ -213,7 +215,9 @@ static double *eigenvalues(const ttb_sub *sub, const double *w) {
   int i;
   for (i = 0; i < n; i++) M[i + (size_t)i * n] = 1 / Minv[i];
   CHECK_INT(ttb_sym_eigen(n, K, M, lambda), -1);
-  free(K), free(M);
+  free(M);
+  if (modes) *modes = K;
+  else free(K);
   return lambda;
 }
 
@@ -226,26 +230,38 @@ static void test_pinned_pinned(void) {
     ttb_sub_spec s = track_spec(6.0, l_s, 0, per_bay, TTB_END_FREE);
     ttb_sub_props pr = track_props();
     ttb_sub *sub;
-    double *w, *lambda, f = 0;
-    int i;
+    double *w, *lambda, *phi, f = 0;
+    int i, n;
     pr.k_p = pr.k_b = pr.k_f = 1e15, pr.k_w = 0;
     sub = make(&s);
+    n = ttb_sub_ndof(sub);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
-    for (i = 0; i < ttb_sub_ndof(sub); i++) {
-      double fi = sqrt(fmax(lambda[i], 0)) / (2 * PI);
-      if (fabs(fi - f_pp) < fabs(f - f_pp)) f = fi;
+    lambda = eigenvalues(sub, w, &phi);
+    /* the mode of half-sines alternating from bay to bay: the deflections
+       at the bays' middles alternate, equal (to 1e-3 of the largest: the
+       other modes of the band miss by 0.3 or more, this one by 3e-6, the
+       eigenvectors' rounding under the supports' 1e15 N/m) */
+    for (i = 0; i < n && !f; i++) {
+      double alt = 0, big = 0, prev = 0;
+      int b;
+      for (b = 0; b < 10; b++) {
+        const double m = ttb_sub_field(sub, 0, 0, (b + 0.5) * l_s, phi + (size_t)i * n);
+        if (b) alt = fmax(alt, fabs(m + prev));
+        big = fmax(big, fabs(m)), prev = m;
+      }
+      if (alt < 1e-3 * big) f = sqrt(lambda[i]) / (2 * PI);
     }
     err[t] = f / f_pp - 1;
     fprintf(stderr, "pinned-pinned %d elements per bay: f = %.6f Hz, exact %.6f Hz, relative "
             "error %.3e\n", per_bay, f, f_pp, err[t]);
-    free(w), free(lambda);
+    free(w), free(lambda), free(phi);
     ttb_sub_free(sub);
   }
-  for (t = 1; t < 4; t++)
+  for (t = 1; t < 4; t++) {
     fprintf(stderr, "pinned-pinned observed order %.3f\n", log(err[t - 1] / err[t]) / log(2));
+    if (t > 1) CHECK_BETWEEN(log(err[t - 1] / err[t]) / log(2), 1.95, 2.05); /* asymptotic */
+  }
   CHECK(fabs(err[3]) < 1e-3);
-  CHECK_BETWEEN(log(err[2] / err[3]) / log(2), 1.9, 2.1);
 }
 
 static void test_beam(void) {
@@ -264,7 +280,7 @@ static void test_beam(void) {
     sub = make(&s);
     CHECK_INT(ttb_sub_ndof(sub), 2 * (s.elements + 1) - 2);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
+    lambda = eigenvalues(sub, w, NULL);
     for (i = 0; i < 3; i++) {
       const double exact = pow((i + 1) * PI / L, 2) * sqrt(EI / mu) / (2 * PI);
       err[t][i] = sqrt(lambda[i]) / (2 * PI) / exact - 1;
@@ -289,7 +305,7 @@ static void test_beam(void) {
     s.inner[0] = L;
     sub = make(&s);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
+    lambda = eigenvalues(sub, w, NULL);
     f1 = sqrt(lambda[0]) / (2 * PI) / (pow(PI / L, 2) * sqrt(EI / mu) / (2 * PI)) - 1;
     fprintf(stderr, "two spans: lowest frequency relative error %.3e (one span's %.3e)\n", f1,
             err[2][0]);
