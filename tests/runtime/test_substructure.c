@@ -120,7 +120,7 @@ static double green(double x, double a, double L, double EI) {
 static double exact_deflection(double x, double P, double a, const double *p, int n, double k,
                                double L, double EI) {
   double *A = calloc((size_t)n * n, sizeof *A), *R = malloc(sizeof *R * (size_t)n), w;
-  double *one = malloc(sizeof *one * (size_t)n);
+  double *one = calloc((size_t)n, sizeof *one);
   int *piv = malloc(sizeof *piv * (size_t)n), i, j;
   /* w_i + sum_j k G(p_i, p_j) w_j = P G(p_i, a) */
   for (i = 0; i < n; i++) {
@@ -577,6 +577,14 @@ static void test_snap(void) {
   CHECK(dof_named(sub, "rail_w_62") >= 0);
   ttb_sub_line_range(sub, 0, &from, &to);
   CHECK(from == 0 && to == 12.3);
+  ttb_sub_free(sub);
+  s.ends = TTB_END_FIXED; /* w and theta held at both ends */
+  sub = make(&s);
+  CHECK_INT(ttb_sub_ndof(sub), 2 * 63 - 4 + 21 + 21);
+  CHECK_INT(dof_named(sub, "rail_w_0"), -1);
+  CHECK_INT(dof_named(sub, "rail_theta_0"), -1);
+  CHECK_INT(dof_named(sub, "rail_w_1"), 0);
+  CHECK_INT(dof_named(sub, "rail_theta_62"), -1);
   ttb_sub_free(sub);
 }
 
