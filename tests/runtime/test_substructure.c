@@ -23,9 +23,12 @@
  *   - the masses: the vertical masses sum to the rail's, the sleepers',
  *     the ballast's and the decks' (less what rests on the supports), the
  *     weight to -g times that;
+ *   - the links, entry by entry, as each layout joins sleeper, ballast,
+ *     subgrade and deck (no shear spring across a deck's end);
  *   - Rayleigh and the dampers: C = a M + b K entrywise per component, the
  *     dampers on their springs' pattern;
  *   - ttb_sub_accel and ttb_sub_static against the dense products;
+ *   - the numbering: held ends, the last sleeper at x_b up to rounding;
  *   - bad layouts and properties refused, the message naming the item.
  */
 #include <math.h>
@@ -407,6 +410,58 @@ static double held_deck_mass(const ttb_sub_deck *d, double mu, double l_s, doubl
   return held;
 }
 
+/* The w DOF of line l's node at x (the element to the right's first). */
+static int w_at(const ttb_sub *sub, int l, double x) {
+  int dof[4];
+  double N[4];
+  CHECK_INT(ttb_sub_shape(sub, l, 0, x, dof, N), 4);
+  CHECK_NEAR(N[0], 1, 1e-12);
+  return dof[0];
+}
+
+/* The links as the layouts say, entry by entry: a sleeper on the subgrade,
+   one on a deck's bed, the shear spring not across a deck's end, a sleeper
+   on a deck's spring, the ballast lumped on a deck's node. */
+static void test_links(void) {
+  ttb_sub_spec s = decked_spec();
+  ttb_sub_props pr = track_props();
+  ttb_sub *sub = make(&s);
+  const int n = ttb_sub_ndof(sub);
+  double *w = assemble(sub, &pr), *K = dense(sub, w, TTB_SUB_K, NULL);
+  const double *Minv = w + ttb_sub_w_offset(sub, TTB_SUB_MINV);
+  const double tol = 1e-6;
+#define KK(a, b) K[(a) + (size_t)(b) * n]
+  int s2 = dof_named(sub, "sleeper_2"), b2 = dof_named(sub, "ballast_2");
+  int b3 = dof_named(sub, "ballast_3"), r2 = w_at(sub, 0, 1.5);
+  int s20 = dof_named(sub, "sleeper_20"), b20 = dof_named(sub, "ballast_20");
+  int b16 = dof_named(sub, "ballast_16"), b17 = dof_named(sub, "ballast_17");
+  int s50 = dof_named(sub, "sleeper_50"), d50 = w_at(sub, 2, 30.3), d77 = w_at(sub, 3, 46.5);
+  int d20 = w_at(sub, 1, 12.3);
+  /* sleeper 2 (1.5 m) on the subgrade, between two neighbours */
+  CHECK_NEAR(KK(r2, s2), -pr.k_p, tol);
+  CHECK_NEAR(KK(s2, s2), pr.k_p + pr.k_b, tol);
+  CHECK_NEAR(KK(s2, b2), -pr.k_b, tol);
+  CHECK_NEAR(KK(b2, b2), pr.k_b + pr.k_f + 2 * pr.k_w, tol);
+  CHECK_NEAR(KK(b2, b3), -pr.k_w, tol);
+  CHECK_NEAR(KK(b3, b2), -pr.k_w, tol);
+  /* sleeper 20 (12.3 m) on deck 1's bed */
+  CHECK_NEAR(KK(s20, b20), -pr.k_b, tol);
+  CHECK_NEAR(KK(b20, d20), -pr.deck[0].k_d, tol);
+  CHECK_NEAR(KK(b20, b20), pr.k_b + pr.deck[0].k_d + 2 * pr.k_w, tol);
+  /* sleepers 16 (9.9 m, the subgrade) and 17 (10.5 m, deck 1): no shear */
+  CHECK(KK(b16, b17) == 0);
+  CHECK_NEAR(KK(b16, b16), pr.k_b + pr.k_f + pr.k_w, tol);
+  CHECK_NEAR(KK(b17, b17), pr.k_b + pr.deck[0].k_d + pr.k_w, tol);
+  /* sleeper 50 (30.3 m) on deck 2's spring, sleeper 77 (46.5 m) on deck 3
+     with the ballast lumped on the deck node (elements 0.6 m both sides) */
+  CHECK_NEAR(KK(s50, d50), -pr.k_b, tol);
+  CHECK_NEAR(1 / Minv[d77], pr.deck[2].mu * 0.6 + pr.m_b, 1e-9);
+  CHECK_INT(dof_named(sub, "ballast_77"), -1);
+#undef KK
+  free(w), free(K);
+  ttb_sub_free(sub);
+}
+
 static void test_mass(void) {
   ttb_sub_spec s = decked_spec();
   ttb_sub_props pr = track_props();
@@ -663,6 +718,7 @@ int main(void) {
   test_beam();
   test_shapes();
   test_mass();
+  test_links();
   test_damping();
   test_kernels();
   test_snap();
