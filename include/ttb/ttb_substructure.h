@@ -146,7 +146,8 @@ void ttb_sub_free(ttb_sub *sub);
 int ttb_sub_ndof(const ttb_sub *sub);
 int ttb_sub_nlines(const ttb_sub *sub);
 /* The pattern of K and C, n x n, rows ascending in each column, the diagonal
-   always present. */
+   always present; symmetric, as K and C are (entries (i, j) and (j, i)
+   equal to the bit). */
 const ttb_sparsity *ttb_sub_pattern(const ttb_sub *sub);
 /* Name of DOF i ("rail_w_12", "rail_theta_12", "sleeper_3", "ballast_3",
    "deck1_w_4", ...) into buf. */

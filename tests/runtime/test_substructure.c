@@ -571,9 +571,9 @@ static void test_kernels(void) {
   const double *fg = w + ttb_sub_w_offset(sub, TTB_SUB_FG);
   double *u = malloc(sizeof *u * (size_t)n), *ud = malloc(sizeof *ud * (size_t)n);
   double *r = calloc((size_t)n, sizeof *r), *udd = malloc(sizeof *udd * (size_t)n);
-  double *g = malloc(sizeof *g * (size_t)n), worst_a = 0, worst_g = 0, worst_s = 0;
+  double *g = malloc(sizeof *g * (size_t)n), worst_a = 0, worst_g = 0;
   unsigned seed = 7;
-  int i, j, p, diag_ok = 1, asc_ok = 1;
+  int i, j, p, diag_ok = 1, asc_ok = 1, asym = 0;
   CHECK_INT(sp->nrow, n);
   CHECK_INT(sp->ncol, n);
   CHECK_INT(ttb_sub_nwork(sub), 2L * n + 4L * sp->colind[n]);
@@ -588,11 +588,11 @@ static void test_kernels(void) {
   CHECK(diag_ok && asc_ok);
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++) {
-      const double a = K[i + (size_t)j * n], b = K[j + (size_t)i * n];
-      worst_s = fmax(worst_s, fabs(a - b) / (fabs(a) + 1e-300));
+      const double a = K[i + (size_t)j * n];
+      asym += K[j + (size_t)i * n] != a || C[j + (size_t)i * n] != C[i + (size_t)j * n];
       CHECK(fabs(MK[i + (size_t)j * n] - Minv[i] * a) <= 1e-15 * fabs(Minv[i] * a));
     }
-  CHECK(worst_s < 1e-15);
+  CHECK_INT(asym, 0); /* K and C symmetric to the bit */
   for (i = 0; i < n; i++) u[i] = 1e-3 * (lcg(&seed) - 0.5), ud[i] = 1e-2 * (lcg(&seed) - 0.5);
   ttb_sub_spread(sub, 0, 0, 12.34, -8e4, r);
   ttb_sub_spread(sub, 0, 1, 41.0, 3e3, r);
