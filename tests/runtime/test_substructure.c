@@ -23,9 +23,12 @@
  *   - the masses: the vertical masses sum to the rail's, the sleepers',
  *     the ballast's and the decks' (less what rests on the supports), the
  *     weight to -g times that;
+ *   - the links, entry by entry, as each layout joins sleeper, ballast,
+ *     subgrade and deck (no shear spring across a deck's end);
  *   - Rayleigh and the dampers: C = a M + b K entrywise per component, the
  *     dampers on their springs' pattern;
  *   - ttb_sub_accel and ttb_sub_static against the dense products;
+ *   - the numbering: held ends, the last sleeper at x_b up to rounding;
  *   - bad layouts and properties refused, the message naming the item.
  */
 #include <math.h>
@@ -120,7 +123,7 @@ static double green(double x, double a, double L, double EI) {
 static double exact_deflection(double x, double P, double a, const double *p, int n, double k,
                                double L, double EI) {
   double *A = calloc((size_t)n * n, sizeof *A), *R = malloc(sizeof *R * (size_t)n), w;
-  double *one = malloc(sizeof *one * (size_t)n);
+  double *one = calloc((size_t)n, sizeof *one);
   int *piv = malloc(sizeof *piv * (size_t)n), i, j;
   /* w_i + sum_j k G(p_i, p_j) w_j = P G(p_i, a) */
   for (i = 0; i < n; i++) {
@@ -195,7 +198,8 @@ static void test_static(void) {
             "%.4e m, P h^3/(192 EI) = %.4e m\n", h, node_err / big, miss,
             P * h * h * h / (192 * EI_RAIL));
     CHECK(node_err <= 1e-9 * big);
-    CHECK_NEAR(miss, P * h * h * h / (192 * EI_RAIL), 1e-6 * fabs(P * h * h * h / (192 * EI_RAIL)) + 1e-9 * big);
+    CHECK_NEAR(miss, P * h * h * h / (192 * EI_RAIL),
+               1e-6 * fabs(P * h * h * h / (192 * EI_RAIL)) + 1e-9 * big);
     free(w), free(r), free(u);
     ttb_sub_free(sub);
   }
@@ -204,8 +208,9 @@ static void test_static(void) {
   CHECK_BETWEEN(log(errs[1] / errs[2]) / log(3), 2.95, 3.05);
 }
 
-/* The eigenvalues (ascending) of K phi = lambda M phi of sub, M = Minv^-1. */
-static double *eigenvalues(const ttb_sub *sub, const double *w) {
+/* The eigenvalues (ascending) of K phi = lambda M phi of sub, M = Minv^-1;
+   the modes (M-normalised columns, n x n) into *modes when not NULL. */
+static double *eigenvalues(const ttb_sub *sub, const double *w, double **modes) {
   const int n = ttb_sub_ndof(sub);
   const double *Minv = w + ttb_sub_w_offset(sub, TTB_SUB_MINV);
   double *K = dense(sub, w, TTB_SUB_K, NULL), *M = calloc((size_t)n * n, sizeof *M);
@@ -213,7 +218,9 @@ static double *eigenvalues(const ttb_sub *sub, const double *w) {
   int i;
   for (i = 0; i < n; i++) M[i + (size_t)i * n] = 1 / Minv[i];
   CHECK_INT(ttb_sym_eigen(n, K, M, lambda), -1);
-  free(K), free(M);
+  free(M);
+  if (modes) *modes = K;
+  else free(K);
   return lambda;
 }
 
@@ -226,26 +233,38 @@ static void test_pinned_pinned(void) {
     ttb_sub_spec s = track_spec(6.0, l_s, 0, per_bay, TTB_END_FREE);
     ttb_sub_props pr = track_props();
     ttb_sub *sub;
-    double *w, *lambda, f = 0;
-    int i;
+    double *w, *lambda, *phi, f = 0;
+    int i, n;
     pr.k_p = pr.k_b = pr.k_f = 1e15, pr.k_w = 0;
     sub = make(&s);
+    n = ttb_sub_ndof(sub);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
-    for (i = 0; i < ttb_sub_ndof(sub); i++) {
-      double fi = sqrt(fmax(lambda[i], 0)) / (2 * PI);
-      if (fabs(fi - f_pp) < fabs(f - f_pp)) f = fi;
+    lambda = eigenvalues(sub, w, &phi);
+    /* the mode of half-sines alternating from bay to bay: the deflections
+       at the bays' middles alternate, equal (to 1e-3 of the largest: the
+       other modes of the band miss by 0.3 or more, this one by 3e-6, the
+       eigenvectors' rounding under the supports' 1e15 N/m) */
+    for (i = 0; i < n && !f; i++) {
+      double alt = 0, big = 0, prev = 0;
+      int b;
+      for (b = 0; b < 10; b++) {
+        const double m = ttb_sub_field(sub, 0, 0, (b + 0.5) * l_s, phi + (size_t)i * n);
+        if (b) alt = fmax(alt, fabs(m + prev));
+        big = fmax(big, fabs(m)), prev = m;
+      }
+      if (alt < 1e-3 * big) f = sqrt(lambda[i]) / (2 * PI);
     }
     err[t] = f / f_pp - 1;
     fprintf(stderr, "pinned-pinned %d elements per bay: f = %.6f Hz, exact %.6f Hz, relative "
             "error %.3e\n", per_bay, f, f_pp, err[t]);
-    free(w), free(lambda);
+    free(w), free(lambda), free(phi);
     ttb_sub_free(sub);
   }
-  for (t = 1; t < 4; t++)
+  for (t = 1; t < 4; t++) {
     fprintf(stderr, "pinned-pinned observed order %.3f\n", log(err[t - 1] / err[t]) / log(2));
+    if (t > 1) CHECK_BETWEEN(log(err[t - 1] / err[t]) / log(2), 1.95, 2.05); /* asymptotic */
+  }
   CHECK(fabs(err[3]) < 1e-3);
-  CHECK_BETWEEN(log(err[2] / err[3]) / log(2), 1.9, 2.1);
 }
 
 static void test_beam(void) {
@@ -264,7 +283,7 @@ static void test_beam(void) {
     sub = make(&s);
     CHECK_INT(ttb_sub_ndof(sub), 2 * (s.elements + 1) - 2);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
+    lambda = eigenvalues(sub, w, NULL);
     for (i = 0; i < 3; i++) {
       const double exact = pow((i + 1) * PI / L, 2) * sqrt(EI / mu) / (2 * PI);
       err[t][i] = sqrt(lambda[i]) / (2 * PI) / exact - 1;
@@ -289,7 +308,7 @@ static void test_beam(void) {
     s.inner[0] = L;
     sub = make(&s);
     w = assemble(sub, &pr);
-    lambda = eigenvalues(sub, w);
+    lambda = eigenvalues(sub, w, NULL);
     f1 = sqrt(lambda[0]) / (2 * PI) / (pow(PI / L, 2) * sqrt(EI / mu) / (2 * PI)) - 1;
     fprintf(stderr, "two spans: lowest frequency relative error %.3e (one span's %.3e)\n", f1,
             err[2][0]);
@@ -389,6 +408,58 @@ static double held_deck_mass(const ttb_sub_deck *d, double mu, double l_s, doubl
     if (i < ns - 1) held += mu * (fmin(above, sup[i + 1]) - sup[i]) / 2;
   }
   return held;
+}
+
+/* The w DOF of line l's node at x (the element to the right's first). */
+static int w_at(const ttb_sub *sub, int l, double x) {
+  int dof[4];
+  double N[4];
+  CHECK_INT(ttb_sub_shape(sub, l, 0, x, dof, N), 4);
+  CHECK_NEAR(N[0], 1, 1e-12);
+  return dof[0];
+}
+
+/* The links as the layouts say, entry by entry: a sleeper on the subgrade,
+   one on a deck's bed, the shear spring not across a deck's end, a sleeper
+   on a deck's spring, the ballast lumped on a deck's node. */
+static void test_links(void) {
+  ttb_sub_spec s = decked_spec();
+  ttb_sub_props pr = track_props();
+  ttb_sub *sub = make(&s);
+  const int n = ttb_sub_ndof(sub);
+  double *w = assemble(sub, &pr), *K = dense(sub, w, TTB_SUB_K, NULL);
+  const double *Minv = w + ttb_sub_w_offset(sub, TTB_SUB_MINV);
+  const double tol = 1e-6;
+#define KK(a, b) K[(a) + (size_t)(b) * n]
+  int s2 = dof_named(sub, "sleeper_2"), b2 = dof_named(sub, "ballast_2");
+  int b3 = dof_named(sub, "ballast_3"), r2 = w_at(sub, 0, 1.5);
+  int s20 = dof_named(sub, "sleeper_20"), b20 = dof_named(sub, "ballast_20");
+  int b16 = dof_named(sub, "ballast_16"), b17 = dof_named(sub, "ballast_17");
+  int s50 = dof_named(sub, "sleeper_50"), d50 = w_at(sub, 2, 30.3), d77 = w_at(sub, 3, 46.5);
+  int d20 = w_at(sub, 1, 12.3);
+  /* sleeper 2 (1.5 m) on the subgrade, between two neighbours */
+  CHECK_NEAR(KK(r2, s2), -pr.k_p, tol);
+  CHECK_NEAR(KK(s2, s2), pr.k_p + pr.k_b, tol);
+  CHECK_NEAR(KK(s2, b2), -pr.k_b, tol);
+  CHECK_NEAR(KK(b2, b2), pr.k_b + pr.k_f + 2 * pr.k_w, tol);
+  CHECK_NEAR(KK(b2, b3), -pr.k_w, tol);
+  CHECK_NEAR(KK(b3, b2), -pr.k_w, tol);
+  /* sleeper 20 (12.3 m) on deck 1's bed */
+  CHECK_NEAR(KK(s20, b20), -pr.k_b, tol);
+  CHECK_NEAR(KK(b20, d20), -pr.deck[0].k_d, tol);
+  CHECK_NEAR(KK(b20, b20), pr.k_b + pr.deck[0].k_d + 2 * pr.k_w, tol);
+  /* sleepers 16 (9.9 m, the subgrade) and 17 (10.5 m, deck 1): no shear */
+  CHECK(KK(b16, b17) == 0);
+  CHECK_NEAR(KK(b16, b16), pr.k_b + pr.k_f + pr.k_w, tol);
+  CHECK_NEAR(KK(b17, b17), pr.k_b + pr.deck[0].k_d + pr.k_w, tol);
+  /* sleeper 50 (30.3 m) on deck 2's spring, sleeper 77 (46.5 m) on deck 3
+     with the ballast lumped on the deck node (elements 0.6 m both sides) */
+  CHECK_NEAR(KK(s50, d50), -pr.k_b, tol);
+  CHECK_NEAR(1 / Minv[d77], pr.deck[2].mu * 0.6 + pr.m_b, 1e-9);
+  CHECK_INT(dof_named(sub, "ballast_77"), -1);
+#undef KK
+  free(w), free(K);
+  ttb_sub_free(sub);
 }
 
 static void test_mass(void) {
@@ -500,9 +571,9 @@ static void test_kernels(void) {
   const double *fg = w + ttb_sub_w_offset(sub, TTB_SUB_FG);
   double *u = malloc(sizeof *u * (size_t)n), *ud = malloc(sizeof *ud * (size_t)n);
   double *r = calloc((size_t)n, sizeof *r), *udd = malloc(sizeof *udd * (size_t)n);
-  double *g = malloc(sizeof *g * (size_t)n), worst_a = 0, worst_g = 0, worst_s = 0;
+  double *g = malloc(sizeof *g * (size_t)n), worst_a = 0, worst_g = 0;
   unsigned seed = 7;
-  int i, j, p, diag_ok = 1, asc_ok = 1;
+  int i, j, p, diag_ok = 1, asc_ok = 1, asym = 0;
   CHECK_INT(sp->nrow, n);
   CHECK_INT(sp->ncol, n);
   CHECK_INT(ttb_sub_nwork(sub), 2L * n + 4L * sp->colind[n]);
@@ -517,11 +588,11 @@ static void test_kernels(void) {
   CHECK(diag_ok && asc_ok);
   for (i = 0; i < n; i++)
     for (j = 0; j < n; j++) {
-      const double a = K[i + (size_t)j * n], b = K[j + (size_t)i * n];
-      worst_s = fmax(worst_s, fabs(a - b) / (fabs(a) + 1e-300));
+      const double a = K[i + (size_t)j * n];
+      asym += K[j + (size_t)i * n] != a || C[j + (size_t)i * n] != C[i + (size_t)j * n];
       CHECK(fabs(MK[i + (size_t)j * n] - Minv[i] * a) <= 1e-15 * fabs(Minv[i] * a));
     }
-  CHECK(worst_s < 1e-15);
+  CHECK_INT(asym, 0); /* K and C symmetric to the bit */
   for (i = 0; i < n; i++) u[i] = 1e-3 * (lcg(&seed) - 0.5), ud[i] = 1e-2 * (lcg(&seed) - 0.5);
   ttb_sub_spread(sub, 0, 0, 12.34, -8e4, r);
   ttb_sub_spread(sub, 0, 1, 41.0, 3e3, r);
@@ -546,6 +617,29 @@ static void test_kernels(void) {
   ttb_sub_accel(sub, w, u, ud, r, g);
   for (i = 0; i < n; i++) CHECK(udd[i] == g[i]);
   free(w), free(K), free(C), free(MK), free(u), free(ud), free(r), free(udd), free(g);
+  ttb_sub_free(sub);
+}
+
+/* The last sleeper at x_b up to rounding (0.3 + 20 x 0.6 is not 12.3 in
+   doubles) is at x_b: no end piece after it. */
+static void test_snap(void) {
+  ttb_sub_spec s = track_spec(12.3, 0.6, 0.3, 3, TTB_END_FREE);
+  ttb_sub *sub = make(&s);
+  double from, to;
+  /* rail nodes: 1 + 2 (the first end piece) + 20 bays x 3 */
+  CHECK_INT(ttb_sub_ndof(sub), 2 * 63 + 21 + 21);
+  CHECK(dof_named(sub, "sleeper_20") >= 0);
+  CHECK(dof_named(sub, "rail_w_62") >= 0);
+  ttb_sub_line_range(sub, 0, &from, &to);
+  CHECK(from == 0 && to == 12.3);
+  ttb_sub_free(sub);
+  s.ends = TTB_END_FIXED; /* w and theta held at both ends */
+  sub = make(&s);
+  CHECK_INT(ttb_sub_ndof(sub), 2 * 63 - 4 + 21 + 21);
+  CHECK_INT(dof_named(sub, "rail_w_0"), -1);
+  CHECK_INT(dof_named(sub, "rail_theta_0"), -1);
+  CHECK_INT(dof_named(sub, "rail_w_1"), 0);
+  CHECK_INT(dof_named(sub, "rail_theta_62"), -1);
   ttb_sub_free(sub);
 }
 
@@ -581,12 +675,18 @@ static void test_refused(void) {
   s = decked_spec(), s.x_b = NAN;
   refused(&s, "substructure: line [0, nan] m: its ends must be finite");
   s = decked_spec(), s.rail_per_bay = 100000;
-  refused(&s, "DOFs, more than 2000000");
+  refused(&s, "DOFs or more, beyond 2000000");
   s = decked_spec(), s.ndeck = 9;
   refused(&s, "substructure: 9 decks: give 0 to 8");
+  s = track_spec(0.2, 0.6, 0.3, 3, TTB_END_FREE);
+  refused(&s, "substructure: no sleeper on the line [0, 0.2] m: the first would lie at 0.3 m");
   memset(&s, 0, sizeof s);
   s.kind = TTB_SUB_BEAM, s.x_a = 0, s.x_b = 30, s.elements = 0;
   refused(&s, "substructure: beam: 0 elements per span");
+  s.x_a = 1e6, s.x_b = 1e6 + 1, s.elements = 1000;
+  refused(&s, "substructure: elements of 0.001 m at positions near 1e+06 m");
+  s.x_a = 0, s.x_b = 30, s.elements = 10, s.ninner = 1, s.inner[0] = 31;
+  refused(&s, "substructure: beam: inner support 1 at 31 m does not lie between 0 m");
   /* properties */
   s = decked_spec();
   sub = make(&s);
@@ -618,8 +718,10 @@ int main(void) {
   test_beam();
   test_shapes();
   test_mass();
+  test_links();
   test_damping();
   test_kernels();
+  test_snap();
   test_refused();
   return test_report("test_substructure");
 }
