@@ -7,8 +7,9 @@
 #   generation and compilation: wall time, the generator's and the C
 #     compiler's peak memory, the code's size (from ttbgen's own report);
 #   the cached crossing: wall time and peak memory of `ttb run`;
-#   convergence: the deck's midspan acceleration and deflection peaks as the
-#     rail elements (0.6, 0.3, 0.15 m) and the step (1, 0.5 ms) are refined;
+#   convergence: the deck's midspan acceleration and deflection peaks (every
+#     step written) as the rail elements (0.6 to 0.075 m) and the step (1 to
+#     0.25 ms) are refined;
 #   growth: the same figures for a track of 100 m to 2 km and elements of
 #     0.6 to 0.15 m, the runs over the crossing's first second (a longer
 #     track's whole crossing is longer too: its cost per second of motion
@@ -54,10 +55,10 @@ run() {
   echo "$1 $(($2 / 1024)) $acc $disp"
 }
 
-echo "== the standard case (165.6 m, 0.3 m rail elements, newmark, dt 1 ms)"
+echo "== the standard case (165.6 m, 0.3 m rail elements, newmark, dt 1 ms, every step written)"
 set -- $(generate)
 echo "generation + compilation: $1 s wall, code $2 bytes, generator $3 MiB, C compiler $4 MiB"
-set -- $(run --dt 1e-3)
+set -- $(run --dt 1e-3 --out-dt 1e-3)
 echo "cached crossing: $1 s wall, $2 MiB peak; deck midspan |a| max $3 m/s^2, |w| max $4 m"
 
 echo
@@ -73,9 +74,10 @@ echo "1656 m: $1 s wall, $2 MiB peak"
 echo
 echo "== convergence of the deck's midspan response (165.6 m)"
 printf "%-10s %-8s %16s %14s\n" "rail elem" "dt [ms]" "|a|max [m/s^2]" "|w|max [m]"
-for rail in 1 2 4; do
-  for ms in 1 0.5; do
-    set -- $(run --dt "$(echo "$ms / 1000" | bc -l)" --arg RAIL=$rail)
+for rail in 1 2 4 8; do
+  for ms in 1 0.5 0.25; do
+    dt=$(echo "$ms / 1000" | bc -l)
+    set -- $(run --dt "$dt" --out-dt "$dt" --arg RAIL=$rail)
     printf "%-10s %-8s %16s %14s\n" "$(echo "scale=3; 0.6 / $rail" | bc) m" "$ms" "$3" "$4"
   done
 done
