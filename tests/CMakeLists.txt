@@ -1,6 +1,6 @@
 # The test suite (ctest). Every test compares with something independent:
 # a closed form, a hand derivation, a second method, a conservation law.
-add_subdirectory(runtime)
+add_subdirectory(lib)
 
 set(models ${CMAKE_SOURCE_DIR}/models)
 set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
