@@ -2,27 +2,9 @@
 # a closed form, a hand derivation, a second method, a conservation law.
 add_subdirectory(lib)
 
-set(models ${CMAKE_SOURCE_DIR}/models)
 set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 
-# Generated equations against hand-derived ones.
-add_executable(test_symbolic test_symbolic.cpp)
-target_link_libraries(test_symbolic PRIVATE ttbgen_core)
-add_test(NAME generator_symbolic COMMAND test_symbolic ${models})
-
-# The shipped models' generated code, as linked, against GiNaC's equations.
-add_executable(test_shipped test_shipped.cpp)
-target_link_libraries(test_shipped PRIVATE ttbgen_core ttb_models)
-add_test(NAME generated_values COMMAND test_shipped ${models})
-
-# generated/ is what the generator emits now, and the check can tell.
-add_test(NAME generated_fresh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} ${TTB_SHIPPED_MODELS})
-add_test(NAME generated_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} three_mass ttbi_rigid ttbi_train)
-set_tests_properties(generated_values generated_deterministic PROPERTIES COST 500) # start first
-add_test(NAME generated_check_detects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fresh_detects.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR})
+add_subdirectory(generator)
 
 # Each mistake in a model file: a message naming file and line, a non-zero exit.
 set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_models)

@@ -86,9 +86,3 @@ add_test(NAME bridges_approach_static
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
     sh ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.sh $<TARGET_FILE:ttb>
     ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.lua ${CMAKE_CURRENT_BINARY_DIR}/approach_static)
-
-# An input read at a constant position stays a run-time table read.
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/input_at_constant)
-add_test(NAME bridges_input_at_constant
-  COMMAND $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_SOURCE_DIR}/input_at_constant.lua
-    --out ${CMAKE_CURRENT_BINARY_DIR}/input_at_constant)
