@@ -6,30 +6,6 @@ set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 
 add_subdirectory(generator)
 
-# Each mistake in a model file: a message naming file and line, a non-zero exit.
-set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_models)
-function(bad_model name pattern)
-  add_test(NAME bad_model_${name}
-    COMMAND ${expect_failure} "${pattern}" $<TARGET_FILE:ttbgen> ${name}.lua --out ${CMAKE_CURRENT_BINARY_DIR}
-    WORKING_DIRECTORY ${bad})
-endfunction()
-bad_model(syntax_error "^ttbgen: syntax_error.lua:5: unexpected symbol")
-bad_model(unknown_name "^ttbgen: unknown_name.lua:5: unknown name 'sinn'")
-bad_model(unknown_parameter "^ttbgen: unknown_parameter.lua:5: unknown parameter 'kk'")
-bad_model(coordinate_as_parameter "called from coordinate_as_parameter.lua:6\\): beam length L must be a parameter")
-bad_model(cubic_kinetic "^ttbgen: cubic_kinetic.lua:4: kinetic energy is of degree higher than two")
-bad_model(singular_mass "^ttbgen: singular_mass.lua:4: the mass matrix is not positive definite at coordinate 'y'")
-bad_model(negative_mass "^ttbgen: negative_mass.lua:3: the mass matrix is not positive definite at coordinate 'x'.*m = -2.0 \\(negative_mass.lua:2\\)")
-bad_model(negative_stiffness "called from negative_stiffness.lua:5\\): spring stiffness is negative \\(-10\\) at the defaults of k")
-bad_model(sandbox_os "^ttbgen: sandbox_os.lua:3: unknown name 'os'")
-bad_model(sandbox_io "^ttbgen: sandbox_io.lua:2: unknown name 'io'")
-bad_model(sandbox_require "^ttbgen: sandbox_require.lua:2: require: no building block '../../../etc/passwd'")
-bad_model(global_assignment "^ttbgen: global_assignment.lua:3: assignment to undeclared global 'stiffnes'")
-bad_model(velocity_in_potential "^ttbgen: velocity_in_potential.lua:5: potential energy must not depend on velocities")
-bad_model(duplicate_name "^ttbgen: duplicate_name.lua:3: 'x' is already declared at duplicate_name.lua:2")
-add_test(NAME bad_model_missing_file
-  COMMAND ${expect_failure} "^ttbgen: no_such_model.lua: cannot open the model file"
-  $<TARGET_FILE:ttbgen> no_such_model.lua --out ${CMAKE_CURRENT_BINARY_DIR} WORKING_DIRECTORY ${bad})
 add_subdirectory(models)
 
 # The ttb command end to end with the real generator and shipped models.
@@ -56,7 +32,7 @@ add_test(NAME cli_unknown_parameter
 add_test(NAME cli_model_file_error
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
           ${expect_failure} "^ttbgen: .*unknown_name.lua:5: unknown name 'sinn'"
-          $<TARGET_FILE:ttb> run ${bad}/unknown_name.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
+          $<TARGET_FILE:ttb> run ${CMAKE_SOURCE_DIR}/tests/hostile/bad_models/unknown_name.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
 add_subdirectory(fit)
 add_subdirectory(paper)
 add_subdirectory(sweep)
