@@ -32,13 +32,13 @@ endforeach()
 # Tampering with the model cache (cache_tamper.sh) through the real generator.
 add_test(NAME hostile_cache_tampering
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_tamper.sh $<TARGET_FILE:ttb>
-    ${CMAKE_SOURCE_DIR}/tests/cli/variant.lua ${CMAKE_CURRENT_BINARY_DIR}/cache_tampering)
+    ${CMAKE_SOURCE_DIR}/tests/commands/variant.lua ${CMAKE_CURRENT_BINARY_DIR}/cache_tampering)
 
 # The cache's key is everything a model's code depends on; its folders and
 # temporaries cannot be turned against it (cache_key.sh).
 add_test(NAME hostile_cache_key
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_key.sh $<TARGET_FILE:ttb>
-    ${CMAKE_CURRENT_SOURCE_DIR}/models/user_block.lua ${CMAKE_SOURCE_DIR}/tests/cli/variant.lua
+    ${CMAKE_CURRENT_SOURCE_DIR}/models/user_block.lua ${CMAKE_SOURCE_DIR}/tests/commands/variant.lua
     ${CMAKE_CURRENT_BINARY_DIR}/cache_key)
 
 # A run interrupted while it writes (interrupt.sh).

@@ -23,7 +23,7 @@ done
 grep -q "$prefix/bin/../share/ttb/models" "$tmp/help" || fail "ttbgen's default library is not the moved prefix's: $(cat "$tmp/help")"
 "$prefix/bin/ttb" run two_mass_chain --out "$tmp/out" >"$tmp/run.log" 2>&1 || { cat "$tmp/run.log"; fail "shipped model did not run"; }
 [ -s "$tmp/out/two_mass_chain.csv" ] || fail "no CSV of the shipped model"
-cp "$src/tests/cli/variant.lua" "$tmp/variant.lua"
+cp "$src/tests/commands/variant.lua" "$tmp/variant.lua"
 "$prefix/bin/ttb" run "$tmp/variant.lua" --out "$tmp/out" >"$tmp/user.log" 2>&1 || { cat "$tmp/user.log"; fail "user model file did not run"; }
 [ -s "$tmp/out/variant.csv" ] || fail "no CSV of the user model file"
 grep -q "$tmp/cache/ttb/" "$tmp/user.log" || fail "the user model was not generated into the cache"

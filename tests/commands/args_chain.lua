@@ -1,6 +1,6 @@
 -- A chain of N equal masses m, the first tied to the ground, each to the
 -- next, by springs k (fixed-free): its structural argument N sets how many.
--- Closed form of its natural frequencies (tests/cli/args.sh):
+-- Closed form of its natural frequencies (tests/commands/args.sh):
 --   omega_j = 2 sqrt(k/m) sin((2j - 1) pi / (2 (2N + 1))),  j = 1 .. N
 local N = arg("N", 2, "masses in the chain")
 local p = params {
