@@ -14,8 +14,6 @@ add_subdirectory(paper)
 add_subdirectory(sweep)
 add_subdirectory(hostile)
 add_subdirectory(check)
-add_subdirectory(irregularity)
-add_subdirectory(bridges)
 
 # An installed tree works on its own, wherever it is moved (cmake/install.cmake).
 add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh

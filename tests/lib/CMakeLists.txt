@@ -7,6 +7,21 @@ target_include_directories(ttb_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
 
 set(TTB_INCLUDE_DIR "${CMAKE_SOURCE_DIR}/include/ttb")
 
+# libttb's numerics alone, one program each linked to libttb only: random
+# track profiles (ttb_irregularity: spectra, seeds, the realised spectrum and
+# variance against their targets), continuous beams' modes by finite elements
+# against closed forms (ttb_fe_beam), the lowest modes of a banded pencil
+# (ttb_band).
+foreach(name irregularity fe_beam band)
+  add_executable(test_${name} test_${name}.c)
+  set_target_properties(test_${name} PROPERTIES C_EXTENSIONS OFF)
+  target_link_libraries(test_${name} PRIVATE libttb)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+endforeach()
+add_test(NAME irregularity_profiles COMMAND test_irregularity)
+add_test(NAME bridges_fe_beam COMMAND test_fe_beam)
+add_test(NAME bridges_band COMMAND test_band)
+
 # Stands in for ttbgen in the registry and command-line tests.
 configure_file(fake_ttbgen.sh.in "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh" @ONLY)
 file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"

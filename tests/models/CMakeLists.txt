@@ -12,3 +12,10 @@ foreach(name moving_force sweep_fryba three_mass rk4_order rk4_stability energy 
 endforeach()
 target_compile_definitions(test_input PRIVATE "TEST_TMP=\"${CMAKE_CURRENT_BINARY_DIR}\"")
 target_compile_definitions(test_modal_bridge PRIVATE "TEST_TMP=\"${CMAKE_CURRENT_BINARY_DIR}\"")
+
+# The approach track's static rail deflection under one wheel against the
+# beam on an elastic foundation (and the model's own modal solution).
+add_test(NAME bridges_approach_static
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.sh $<TARGET_FILE:ttb>
+    ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.lua ${CMAKE_CURRENT_BINARY_DIR}/approach_static)
