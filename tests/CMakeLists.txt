@@ -1,20 +1,16 @@
 # The test suite (ctest). Every test compares with something independent:
 # a closed form, a hand derivation, a second method, a conservation law.
-add_subdirectory(lib)
-
+# One folder per folder of the sources, each with its own CMakeLists.txt
+# (tests/README.md); shared by all: expect_failure.sh and test_util.h here.
 set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 
-add_subdirectory(generator)
-
-add_subdirectory(models)
-
-add_subdirectory(commands)
-add_subdirectory(fit)
-add_subdirectory(paper)
-add_subdirectory(sweep)
-add_subdirectory(hostile)
-add_subdirectory(check)
-
-# An installed tree works on its own, wherever it is moved (cmake/install.cmake).
-add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh
-  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_tmp)
+add_subdirectory(lib)       # runtime/lib (and, over its helpers, registry, run, plot, sweep units)
+add_subdirectory(generator) # generator/ and generated/
+add_subdirectory(models)    # the shipped models (models/, generated/)
+add_subdirectory(commands)  # runtime/commands: the ttb program end to end
+add_subdirectory(fit)       # runtime/fit
+add_subdirectory(paper)     # the paper's model against its references
+add_subdirectory(sweep)     # runtime/sweep
+add_subdirectory(hostile)   # the hostile-input corpus (and the model files with mistakes)
+add_subdirectory(check)     # runtime/check
+add_subdirectory(install)   # cmake/install.cmake: an installed tree
