@@ -19,7 +19,7 @@
  * and cached by ttb's registry). The line's modes are sines over L_t = L + 2 L_a, so the
  * shortest rail wavelength is 2 L_t / MODES: 9.2 m at 24 modes over 110 m,
  * against the 5.4 m of the rail's own deflection bowl on its foundation
- * (beta = 1.153 1/m, tests/bridges/approach_static.sh). The modes affordable
+ * (beta = 1.153 1/m, tests/models/approach_static.sh). The modes affordable
  * here do not resolve that bowl: the table shows how far the abutment
  * transient has converged, not a converged value.
  *
