@@ -1,93 +1,17 @@
 # The test suite (ctest). Every test compares with something independent:
 # a closed form, a hand derivation, a second method, a conservation law.
-add_subdirectory(runtime)
-
-set(models ${CMAKE_SOURCE_DIR}/models)
+# One folder per folder of the sources, each with its own CMakeLists.txt
+# (tests/README.md); shared by all: expect_failure.sh and test_util.h here.
 set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 
-# Generated equations against hand-derived ones.
-add_executable(test_symbolic test_symbolic.cpp)
-target_link_libraries(test_symbolic PRIVATE ttbgen_core)
-add_test(NAME generator_symbolic COMMAND test_symbolic ${models})
-
-# The shipped models' generated code, as linked, against GiNaC's equations.
-add_executable(test_shipped test_shipped.cpp)
-target_link_libraries(test_shipped PRIVATE ttbgen_core ttb_models)
-add_test(NAME generated_values COMMAND test_shipped ${models})
-
-# generated/ is what the generator emits now, and the check can tell.
-add_test(NAME generated_fresh COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_generated.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} ${TTB_SHIPPED_MODELS})
-add_test(NAME generated_deterministic COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_deterministic.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR} three_mass ttbi_rigid ttbi_train)
-set_tests_properties(generated_values generated_deterministic PROPERTIES COST 500) # start first
-add_test(NAME generated_check_detects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_fresh_detects.sh
-  $<TARGET_FILE:ttbgen> ${CMAKE_SOURCE_DIR})
-
-# Each mistake in a model file: a message naming file and line, a non-zero exit.
-set(bad ${CMAKE_CURRENT_SOURCE_DIR}/bad_models)
-function(bad_model name pattern)
-  add_test(NAME bad_model_${name}
-    COMMAND ${expect_failure} "${pattern}" $<TARGET_FILE:ttbgen> ${name}.lua --out ${CMAKE_CURRENT_BINARY_DIR}
-    WORKING_DIRECTORY ${bad})
-endfunction()
-bad_model(syntax_error "^ttbgen: syntax_error.lua:5: unexpected symbol")
-bad_model(unknown_name "^ttbgen: unknown_name.lua:5: unknown name 'sinn'")
-bad_model(unknown_parameter "^ttbgen: unknown_parameter.lua:5: unknown parameter 'kk'")
-bad_model(coordinate_as_parameter "called from coordinate_as_parameter.lua:6\\): beam length L must be a parameter")
-bad_model(cubic_kinetic "^ttbgen: cubic_kinetic.lua:4: kinetic energy is of degree higher than two")
-bad_model(singular_mass "^ttbgen: singular_mass.lua:4: the mass matrix is not positive definite at coordinate 'y'")
-bad_model(negative_mass "^ttbgen: negative_mass.lua:3: the mass matrix is not positive definite at coordinate 'x'.*m = -2.0 \\(negative_mass.lua:2\\)")
-bad_model(negative_stiffness "called from negative_stiffness.lua:5\\): spring stiffness is negative \\(-10\\) at the defaults of k")
-bad_model(sandbox_os "^ttbgen: sandbox_os.lua:3: unknown name 'os'")
-bad_model(sandbox_io "^ttbgen: sandbox_io.lua:2: unknown name 'io'")
-bad_model(sandbox_require "^ttbgen: sandbox_require.lua:2: require: no building block '../../../etc/passwd'")
-bad_model(global_assignment "^ttbgen: global_assignment.lua:3: assignment to undeclared global 'stiffnes'")
-bad_model(velocity_in_potential "^ttbgen: velocity_in_potential.lua:5: potential energy must not depend on velocities")
-bad_model(duplicate_name "^ttbgen: duplicate_name.lua:3: 'x' is already declared at duplicate_name.lua:2")
-add_test(NAME bad_model_missing_file
-  COMMAND ${expect_failure} "^ttbgen: no_such_model.lua: cannot open the model file"
-  $<TARGET_FILE:ttbgen> no_such_model.lua --out ${CMAKE_CURRENT_BINARY_DIR} WORKING_DIRECTORY ${bad})
-add_subdirectory(models)
-
-# The ttb command end to end with the real generator and shipped models.
-set(ttb_cache ${CMAKE_CURRENT_BINARY_DIR}/cli_cache)
-add_test(NAME cli_user_model_file
-  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
-          $<TARGET_FILE:ttb> run ${CMAKE_CURRENT_SOURCE_DIR}/cli/variant.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-set_tests_properties(cli_user_model_file PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*variant.csv")
-# Structural arguments (arg()) through the command line: closed forms, the
-# cache's entries, the shipped ttbi_train generated with other arguments.
-add_test(NAME cli_args COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/args.sh $<TARGET_FILE:ttb>
-  ${CMAKE_CURRENT_BINARY_DIR}/cli_args)
-# a negative suspension stiffness: the body falls off the unstable equilibrium
-# at a step the modes allow, until the state is beyond 1e100
-add_test(NAME cli_blowup
-  COMMAND ${expect_failure} "solution diverged at step [0-9]+, t = .*: state component (yv|th).*try a smaller step, e.g. --dt"
-  $<TARGET_FILE:ttb> run three_mass --set k=-1e7 --method rk4 --dt 0.001 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-add_test(NAME cli_negative_mass_override
-  COMMAND ${expect_failure} "mass matrix not positive definite at coordinate yv"
-  $<TARGET_FILE:ttb> run three_mass --set Mv=-5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-add_test(NAME cli_unknown_parameter
-  COMMAND ${expect_failure} "has no parameter 'Mvv'; did you mean 'Mv'"
-  $<TARGET_FILE:ttb> run three_mass --set Mvv=5 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-add_test(NAME cli_model_file_error
-  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${ttb_cache}
-          ${expect_failure} "^ttbgen: .*unknown_name.lua:5: unknown name 'sinn'"
-          $<TARGET_FILE:ttb> run ${bad}/unknown_name.lua --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-add_subdirectory(fit)
-add_subdirectory(paper)
-add_subdirectory(sweep)
-add_subdirectory(hostile)
-add_subdirectory(check)
-add_subdirectory(irregularity)
-add_subdirectory(bridges)
-add_subdirectory(substructures)
-file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/overrides.txt "# as ttb fit writes them\nc = 1234\nv=7\nnot an override\n")
-add_test(NAME cli_set_file_bad_line
-  COMMAND ${expect_failure} "overrides.txt:4: expected name=value, got 'notanoverride'"
-  $<TARGET_FILE:ttb> run three_mass --set-file ${CMAKE_CURRENT_BINARY_DIR}/overrides.txt --out ${CMAKE_CURRENT_BINARY_DIR}/cli_out)
-
-# An installed tree works on its own, wherever it is moved (cmake/install.cmake).
-add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install/test_install.sh
-  ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_tmp)
+add_subdirectory(lib)       # runtime/lib (and, over its helpers, registry, run, plot, sweep units)
+add_subdirectory(generator) # generator/ and generated/
+add_subdirectory(models)    # the shipped models (models/, generated/)
+add_subdirectory(commands)  # runtime/commands: the ttb program end to end
+add_subdirectory(fit)       # runtime/fit
+add_subdirectory(paper)     # the paper's model against its references
+add_subdirectory(sweep)     # runtime/sweep
+add_subdirectory(hostile)   # the hostile-input corpus (and the model files with mistakes)
+add_subdirectory(check)     # runtime/check
+add_subdirectory(substructures) # models with finite-element substructures, end to end
+add_subdirectory(install)   # cmake/install.cmake: an installed tree
