@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ttb_integrate.h"
 #include "ttb_sandbox.h"
 #include "ttb_text.h"
 
@@ -17,6 +18,7 @@ void ttb_fit_spec_init(ttb_fit_spec *s) {
   s->rtol = 1e-8;
   s->atol = 1e-12;
   s->tolerance = 1e-10;
+  s->hht_alpha = TTB_HHT_ALPHA;
   s->max_iterations = 100;
   s->feature_outputs = 1000;
 }
@@ -447,9 +449,10 @@ static int opt_count(lua_State *L, const char *key, int lo, int hi, int def) {
 }
 
 static int l_solver(lua_State *L) {
-  static const char *const known[] = {"method", "linear_solver", "max_order", "dt", "rtol",
-                                      "atol", "max_iterations", "threads", "from_rest",
-                                      "t_end", "feature_outputs", "tolerance", NULL};
+  static const char *const known[] = {"method", "linear_solver", "max_order", "hht_alpha",
+                                      "dt", "rtol", "atol", "max_iterations", "threads",
+                                      "from_rest", "t_end", "feature_outputs", "tolerance",
+                                      NULL};
   ttb_fit_spec *s = spec_of(L);
   check_fields(L, 1, "solver", known, 0);
   where(L, s->solver_where);
@@ -462,6 +465,7 @@ static int l_solver(lua_State *L) {
   s->atol = opt_number(L, 1, "solver", "atol", s->atol);
   s->t_end = opt_number(L, 1, "solver", "t_end", s->t_end);
   s->tolerance = opt_number(L, 1, "solver", "tolerance", s->tolerance);
+  s->hht_alpha = opt_number(L, 1, "solver", "hht_alpha", s->hht_alpha);
   s->max_order = opt_count(L, "max_order", 0, 5, s->max_order);
   s->max_iterations = opt_count(L, "max_iterations", 0, 100000, s->max_iterations);
   s->threads = opt_count(L, "threads", 0, 1024, s->threads);

@@ -26,7 +26,8 @@
  *   -- of ttb_rails.h (the spec of ttb sweep --irregularity) for their runs alone
  *   loss { "huber", scale = 1e-3 }    -- "none" (default), "huber", "cauchy"
  *   solver { method = "dopri5", dt = 0, rtol = 1e-8, atol = 1e-12,
- *            linear_solver = "auto", max_order = 2, max_iterations = 100, threads = 0, from_rest = false,
+ *            linear_solver = "auto", max_order = 2, hht_alpha = -0.05, max_iterations = 100,
+ *            threads = 0, from_rest = false,
  *            t_end = 0, feature_outputs = 1000, tolerance = 1e-10 }
  *
  * data: a time history CSV (header line; first column t [s] or x1/L, the
@@ -123,7 +124,7 @@ typedef struct ttb_fit_spec {
   /* solver */
   char solver_where[TTB_WHERE_MAX];
   char *method, *linear_solver; /* NULL: the defaults */
-  double dt, rtol, atol, t_end, tolerance;
+  double dt, rtol, atol, t_end, tolerance, hht_alpha;
   int max_order, max_iterations, threads, from_rest, feature_outputs;
 } ttb_fit_spec;
 

@@ -685,6 +685,7 @@ static int solver(ttb_fit_problem *pb, const ttb_fit_spec *sp, ttb_error *err) {
     pb->integ.linear_solver = (ttb_linear_solver)ls;
   }
   pb->integ.max_order = sp->max_order;
+  pb->integ.hht_alpha = sp->hht_alpha;
   pb->integ.dt = sp->dt;
   pb->integ.rtol = sp->rtol;
   pb->integ.atol = sp->atol;

@@ -28,18 +28,18 @@
  * system's sparse Jacobian, J factorised by KLU (ttb_klu.h) over the union
  * of the two blocks' patterns and the diagonal. The factorisation is kept
  * from step to step (modified Newton) and redone, with a new Jacobian, when
- * the step size changes (the last step, shorter), when the iteration contracts slowly (rate rho =
- * |da_k| / |da_{k-1}| > 0.3: at once within the step, or at the next step
- * when the step still converged) or fails. The iterate a_k is accepted when
- * |da_k| / (1 - rho) <= 0.1, |.| the RMS norm of the increment's effect on
- * the state, [beta h^2 da, gamma h da], with weights 1 / (atol + rtol
- * |x_i|), da_i counting only beyond a_i's own rounding, 4 eps |a_i|: an
- * increment below it cannot move a. The rhs's own rounding sets a floor
- * too: a stiff spring's force k q rounds to k eps |q|, and v_{n+1} to
- * gamma h k eps |q|, which tolerances below it cannot meet (TTB_ENOCONV,
- * whose message says so). The state and
- * F(t_{n+1}, x_{n+1}) the driver gets are those of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9,
- * or 10 iterations) is TTB_ENOCONV.
+ * the step size changes (the last step, shorter), when the iteration
+ * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
+ * step, or at the next step when the step still converged) or fails. The
+ * iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.| the RMS norm
+ * of the increment's effect on the state, [beta h^2 da, gamma h da], with
+ * weights 1 / (atol + rtol |x_i|), da_i counting only beyond a_i's own
+ * rounding, 4 eps |a_i| (an increment below it cannot move a). The rhs's
+ * rounding sets a floor too: a stiff spring's force k q rounds to
+ * k eps |q|, and v_{n+1} to gamma h k eps |q|, which tolerances below it
+ * cannot meet. The state and F(t_{n+1}, x_{n+1}) the driver gets are those
+ * of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9, or 10
+ * iterations) is TTB_ENOCONV, whose message names these causes.
  *
  * The local error estimate of Zienkiewicz and Xie (1991), the difference to
  * the third-order Taylor expansion of q, e_q = h^2 (beta - 1/6) (a_{n+1} -
@@ -84,8 +84,9 @@ typedef struct newmark {
   long step;                /* steps begun */
 } newmark;
 
-/* J's pattern: column j holds the rows (>= nq, less nq) of the system's
-   columns j (A_q) and nq + j (A_v), and j; the place of every such entry. */
+/* J's pattern: column j holds row j and the rows i - nq of the entries in
+   the lower rows i >= nq of the system's columns j (A_q) and nq + j (A_v);
+   pos the place in J of every such entry, -1 for the upper rows'. */
 static int build_pattern(newmark *m, const ttb_sparsity *sp) {
   const int nq = m->nq;
   int j, at = 0;
@@ -289,7 +290,8 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   const int nq = m->nq;
   const double *fn = k1 + nq;
   double norm = 0.0, old = 0.0, rho = 0.0;
-  int i, rc, iter = 0, fresh = 0, need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  int i, rc, iter = 0, fresh = 0;
+  int need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
   (void)xerr, (void)work;
   if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
   memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */

@@ -143,7 +143,8 @@ int ttb_static_solve(const ttb_model *m, const double *p, const double *w, doubl
     where = stiffness_factor(&k, kv, &rc);
     if (rc) {
       rc = ttb_fail(err, rc, "model %s: static equilibrium: the sparse LU (KLU) of the "
-                    "stiffness matrix failed%s", m->name, rc == TTB_ENOMEM ? ": out of memory" : "");
+                    "stiffness matrix failed%s", m->name,
+                    rc == TTB_ENOMEM ? ": out of memory" : "");
       break;
     }
     if (where >= 0) {

@@ -8,9 +8,9 @@
  *    period lengthened by omega h / theta, the amplitude kept to rounding.
  * 2. The same oscillator, hht: the step maps (q_n, v_n, a_n) linearly,
  *    x_{n+1} = A x_n, A built here from the scheme's three equations; the
- *    integration reproduces A^n x_0 (q and v / omega, relative), and its amplitude decays per step as
- *    A's spectral radius r, which tends to (1 + alpha) / (1 - alpha) as
- *    h omega grows.
+ *    integration reproduces A^n x_0 (q and v / omega, relative), and its
+ *    amplitude decays per step as A's spectral radius r, which tends to
+ *    (1 + alpha) / (1 - alpha) as h omega grows.
  * 3. Damped forced oscillator (test_osc) against its closed form: the error
  *    falls by 4 per halving of the step (second order), the error estimate
  *    of Zienkiewicz and Xie by 8 (h^3, a local error).
