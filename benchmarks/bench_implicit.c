@@ -1,17 +1,17 @@
 /*
- * bench_implicit: the implicit method (bdf) against RK4 and DOPRI5 at equal
- * accuracy, on the paper model and on stiffer variants of it. Prints figures,
- * asserts nothing.
+ * bench_implicit: the implicit methods (bdf; newmark and hht, fixed step)
+ * against RK4 and DOPRI5 at equal accuracy, on the paper model and on
+ * stiffer variants of it. Prints figures, asserts nothing.
  *
  * Accuracy: the peaks max_t |y| of the car body (car_disp, car_acc) and of
  * both bridge midspans (midspan_right, midspan_left), sampled every 1 ms,
  * within 0.1 % of the reference's: RK4 at a step far below the others' (the
  * case's ref_dt), on the same output times. Each method's knob runs from
- * cheap to expensive (RK4: the step; DOPRI5 and bdf: rtol, with atol =
- * rtol x 1e-3 m or m/s); the first setting meeting the accuracy is the one
- * reported, with its steps, right-hand sides, Jacobians, factorisations of
- * bdf's Newton matrix and wall time (best of three runs, integration and
- * outputs only). RK4 settings that blow up are skipped.
+ * cheap to expensive (RK4, newmark, hht: the step; DOPRI5 and bdf: rtol,
+ * with atol = rtol x 1e-3 m or m/s); the first setting meeting the accuracy
+ * is the one reported, with its steps, right-hand sides, Jacobians,
+ * factorisations of the Newton matrix and wall time (best of three runs,
+ * integration and outputs only). Settings that fail are skipped.
  *
  * Cases: ttbi at its defaults (v = 0.1 v_cr, 13.8 s) and at v = v_cr
  * (1.4 s); ttbi with the Hertz contact 100 and 1000 times stiffer (towards
@@ -45,6 +45,7 @@
 #define ACCURACY 1e-3 /* relative, on every peak */
 #define REPEATS 3
 #define NPEAK 4
+#define NMETHOD 5 /* rk4, dopri5 (explicit), bdf, newmark, hht (implicit) */
 
 typedef struct bench_case {
   const char *name, *model; /* a shipped name, or "" for a train of `cars` and `modes` */
@@ -134,13 +135,16 @@ static double worst_error(const result *r, const result *ref) {
   return w;
 }
 
-/* The cheapest setting of `method` meeting the accuracy: RK4 steps OUT_DT / d
-   (d = 1, 2, 4, 5, 8, 10, ... 400), DOPRI5 and bdf rtol 1e-2 .. 1e-9. */
+/* The cheapest setting of `method` meeting the accuracy: a fixed-step
+   method's steps OUT_DT / d (d = 0.1, 0.2, 0.25, 0.5, 1, 2, 4, 5, 8, 10, ...
+   400: the implicit ones' steps may be longer than the output interval),
+   DOPRI5's and bdf's rtol 1e-2 .. 1e-9. */
 static void cheapest(const ttb_instance *in, const ttb_stepper_type *method, const result *ref,
                      result *best, double *setting) {
-  static const int divisors[] = {1, 2, 4, 5, 8, 10, 16, 20, 25, 32, 40, 50, 64, 80, 100, 125,
-                                 160, 200, 250, 320, 400};
-  const int nset = method == ttb_rk4 ? (int)(sizeof divisors / sizeof divisors[0]) : 15;
+  static const double divisors[] = {0.1, 0.2, 0.25, 0.5, 1, 2, 4, 5, 8, 10, 16, 20, 25, 32,
+                                    40, 50, 64, 80, 100, 125, 160, 200, 250, 320, 400};
+  const int fixed = !ttb_stepper_adaptive(method);
+  const int nset = fixed ? (int)(sizeof divisors / sizeof divisors[0]) : 15;
   ttb_integrate_opts o;
   result r;
   int i;
@@ -149,7 +153,7 @@ static void cheapest(const ttb_instance *in, const ttb_stepper_type *method, con
     ttb_integrate_defaults(&o);
     o.method = method;
     o.out_dt = OUT_DT;
-    if (method == ttb_rk4) {
+    if (fixed) {
       o.dt = OUT_DT / divisors[i];
     } else {
       o.rtol = pow(10.0, -2.0 - 0.5 * i);
@@ -159,7 +163,7 @@ static void cheapest(const ttb_instance *in, const ttb_stepper_type *method, con
     if (!r.ok || worst_error(&r, ref) > ACCURACY) continue;
     run(in, &o, 1, best); /* timed */
     best->worst = worst_error(best, ref);
-    *setting = method == ttb_rk4 ? o.dt : o.rtol;
+    *setting = fixed ? o.dt : o.rtol;
     return;
   }
 }
@@ -169,13 +173,14 @@ static void bench(const bench_case *c) {
   ttb_instance *in = NULL;
   ttb_integrate_opts o;
   ttb_error err;
-  result ref, best[3];
-  const ttb_stepper_type *methods[3];
-  double setting[3], explicit_best = INFINITY;
+  result ref, best[NMETHOD];
+  const ttb_stepper_type *methods[NMETHOD];
+  double setting[NMETHOD], explicit_best = INFINITY;
   ttb_model_arg args[2];
   int i, k, nargs = 0;
   ttb_error_clear(&err);
   methods[0] = ttb_rk4, methods[1] = ttb_dopri5, methods[2] = ttb_bdf;
+  methods[3] = ttb_newmark, methods[4] = ttb_hht;
   snprintf(peak_names[0], sizeof peak_names[0], "%s_disp", c->car);
   snprintf(peak_names[1], sizeof peak_names[1], "%s_acc", c->car);
   snprintf(peak_names[2], sizeof peak_names[2], "midspan_right");
@@ -214,23 +219,26 @@ static void bench(const bench_case *c) {
   for (k = 0; k < NPEAK; k++) printf(" %s %.6g", peak_names[k], ref.max[k]);
   printf("\n  %-7s %-12s %9s %10s %9s %9s %10s %9s\n", "method", "setting", "steps", "rhs",
          "Jacobians", "factoris.", "wall [ms]", "peak err");
-  for (i = 0; i < 3; i++) {
+  for (i = 0; i < NMETHOD; i++) {
     cheapest(in, methods[i], &ref, &best[i], &setting[i]);
     if (!best[i].ok) {
       printf("  %-7s no setting meets %g\n", ttb_stepper_name(methods[i]), ACCURACY);
       continue;
     }
     printf("  %-7s %-4s %-7.3g %9ld %10ld %9ld %9ld %10.1f %9.1e\n",
-           ttb_stepper_name(methods[i]), i == 0 ? "dt" : "rtol", setting[i], best[i].st.steps,
+           ttb_stepper_name(methods[i]), ttb_stepper_adaptive(methods[i]) ? "rtol" : "dt",
+           setting[i], best[i].st.steps,
            best[i].st.nrhs, best[i].st.njac, best[i].st.nsetup, 1e3 * best[i].seconds,
            best[i].worst);
     if (i < 2) explicit_best = fmin(explicit_best, best[i].seconds);
   }
-  if (best[2].ok && isfinite(explicit_best))
-    printf("  bdf against the best explicit method: %.2f times %s\n",
-           explicit_best >= best[2].seconds ? explicit_best / best[2].seconds
-                                            : best[2].seconds / explicit_best,
-           explicit_best >= best[2].seconds ? "faster" : "slower");
+  for (i = 2; i < NMETHOD; i++)
+    if (best[i].ok && isfinite(explicit_best))
+      printf("  %s against the best explicit method: %.2f times %s\n",
+             ttb_stepper_name(methods[i]),
+             explicit_best >= best[i].seconds ? explicit_best / best[i].seconds
+                                              : best[i].seconds / explicit_best,
+             explicit_best >= best[i].seconds ? "faster" : "slower");
 done:
   if (err.msg[0]) printf("%s: %s\n", c->name, err.msg);
   ttb_instance_free(in);
