@@ -20,6 +20,10 @@
 -- from G = 4.57e-8 R^-0.149 m/N^(2/3) for the wheel radius R = 0.46 m.
 -- Representative values of a passenger coach (the masses and inertias of
 -- the Manchester benchmark coach, halved); they are this file's choice.
+-- The track's and the bridge's own weight is left out (no g on the
+-- substructure): their dead-load deflection is built out by the camber, so
+-- the wheels find the rail straight where no train is; the vehicle's weight
+-- is there (its static equilibrium on the track is the start).
 -- The rail's irregularity is the input zeta (m, upward positive: the
 -- rail top is lower where zeta < 0), e.g. an FRA class 6 profile from
 -- `ttb irregularity`.
@@ -75,7 +79,7 @@ local p = params {
 
 local f1 = pi / (2 * SPAN ^ 2) * sqrt(p.EI_d / p.mu_d)
 local track = fe.track {
-  name = "track", from = 0, to = x_b, l_s = l_s, rail_per_bay = RAIL, g = p.g,
+  name = "track", from = 0, to = x_b, l_s = l_s, rail_per_bay = RAIL,
   rail = { EI = p.EI_r, mu = p.mu_r, damping = { f1 = 50, f2 = 500, zeta = p.zeta_r } },
   pad = { k = p.k_p, c = p.c_p }, sleeper = { m = p.m_s },
   ballast = { m = p.m_bal, k = p.k_bal, c = p.c_bal, k_w = p.k_w, c_w = p.c_w },
@@ -97,9 +101,9 @@ local coach = vehicle2d.new {
 duration((x_b - 20 - span) / p.v)
 
 local mid = APPROACH + SPAN / 2
-output("deck_mid", track:deck(1):w(mid), "m", { relative = true })
+output("deck_mid", track:deck(1):w(mid), "m")
 output("deck_mid_acc", ddot(track:deck(1):w(mid)), "m/s^2")
-output("rail_mid", track:w(mid), "m", { relative = true })
+output("rail_mid", track:w(mid), "m")
 output("body_acc", ddot(coach.body.r_c), "m/s^2")
 for k = 1, 4 do
   output("P" .. k, coach.contact_force[k], "N")
