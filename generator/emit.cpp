@@ -1268,7 +1268,9 @@ std::string Emitter::subsys_glue() {
          c_number(sp.sleeper_offset) + ",\n     .rail_per_bay = " + str(sp.rail_per_bay) +
          ", .ends = " + str(sp.ends) + ", .elements = " + str(sp.elements) + ", .ninner = " +
          str(sp.ninner) + ", .inner = " + list(sp.inner, sp.ninner) + ", .ndeck = " +
-         str(sp.ndeck) + ",\n     .deck = {";
+         str(sp.ndeck) + (sp.kind == TTB_SUB_TRACK2 ? ", .b_r = " + c_number(sp.b_r) +
+                                  ", .b_b = " + c_number(sp.b_b) : std::string()) +
+         ",\n     .deck = {";
     for (int d = 0; d < sp.ndeck; ++d)
       c += std::string(d ? ", " : "") + "{" + c_number(sp.deck[d].from) + ", " +
            c_number(sp.deck[d].to) + ", " + str(sp.deck[d].ninner) + ", " +

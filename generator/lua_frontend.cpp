@@ -733,7 +733,7 @@ int layout_choice(lua_State *L, int idx, const char *key, std::initializer_list<
   return r;
 }
 
-// substructure { name, kind = "track" | "beam", layout numbers, props = { ... } }
+// substructure { name, kind = "track" | "beam" | "track2", layout numbers, props = { ... } }
 // -> its index, for field(s, line, order, x). Checked and sized at once by the
 // runtime's own layout code (ttb_sub_new), so the model knows its DOFs.
 int l_substructure(lua_State *L) {
@@ -746,12 +746,26 @@ int l_substructure(lua_State *L) {
   claim_name(L, sub.name, "substructure");
   std::string what = "substructure '" + sub.name + "'";
   check_keys(L, 1, {"name", "kind", "x_a", "x_b", "l_s", "sleeper_offset", "rail_per_bay", "ends",
-                    "decks", "elements", "inner", "props"}, what);
+                    "decks", "elements", "inner", "props", "b_r", "b_b"}, what);
   ttb_sub_spec &sp = sub.spec;
-  sp.kind = layout_choice(L, 1, "kind", {"track", "beam"}, what) == 0 ? TTB_SUB_TRACK : TTB_SUB_BEAM;
+  const ttb_sub_kind kinds[] = {TTB_SUB_TRACK, TTB_SUB_BEAM, TTB_SUB_TRACK2};
+  sp.kind = kinds[layout_choice(L, 1, "kind", {"track", "beam", "track2"}, what)];
+  const bool track = sp.kind == TTB_SUB_TRACK || sp.kind == TTB_SUB_TRACK2;
   sp.x_a = layout_number(L, 1, "x_a", NAN, what);
   sp.x_b = layout_number(L, 1, "x_b", NAN, what);
-  if (sp.kind == TTB_SUB_TRACK) {
+  if (sp.kind != TTB_SUB_TRACK2) {
+    lua_getfield(L, 1, "b_r");
+    lua_getfield(L, 1, "b_b");
+    if (!lua_isnil(L, -1) || !lua_isnil(L, -2))
+      fail(L, what + ": b_r and b_b (the rails' and the ballast's lateral offsets) belong to "
+                     "kind = \"track2\"");
+    lua_pop(L, 2);
+  }
+  if (track) {
+    if (sp.kind == TTB_SUB_TRACK2) {
+      sp.b_r = layout_number(L, 1, "b_r", NAN, what);
+      sp.b_b = layout_number(L, 1, "b_b", sp.b_r, what);
+    }
     sp.l_s = layout_number(L, 1, "l_s", NAN, what);
     sp.sleeper_offset = layout_number(L, 1, "sleeper_offset", 0, what);
     sp.rail_per_bay = int(layout_number(L, 1, "rail_per_bay", 2, what));
@@ -794,17 +808,22 @@ int l_substructure(lua_State *L) {
   int pr = lua_gettop(L);
   if (!lua_istable(L, pr)) fail(L, what + ": props must be a table of its properties");
   check_keys(L, pr, {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s", "k_b", "c_b", "m_b", "k_f",
-                     "c_f", "k_w", "c_w", "deck"}, what + " props");
+                     "c_f", "k_w", "c_w", "deck", "I_s"}, what + " props");
   const char *const own[] = {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s",
                              "k_b", "c_b", "m_b", "k_f", "c_f", "k_w", "c_w"};
   static_assert(offsetof(ttb_sub_props, deck) == 15 * sizeof(double), "ttb_sub_props layout");
   static_assert(sizeof(ttb_sub_deck_props) == 6 * sizeof(double), "ttb_sub_deck_props layout");
+  static_assert(offsetof(ttb_sub_props, I_s) ==
+                    offsetof(ttb_sub_props, deck) + TTB_SUB_MAX_BRIDGES * sizeof(ttb_sub_deck_props),
+                "ttb_sub_props layout: I_s after the decks");
+  static_assert(sizeof(ttb_sub_props) == (15 + 6 * TTB_SUB_MAX_BRIDGES + 1) * sizeof(double),
+                "ttb_sub_props layout: doubles only");
   for (const char *k : own) sub.props.push_back(property(L, pr, k, what));
   lua_getfield(L, pr, "deck");
   int dp = lua_gettop(L);
   int ndp = lua_istable(L, dp) ? int(luaL_len(L, dp)) : 0;
   if (!lua_isnil(L, dp) && !lua_istable(L, dp)) fail(L, what + ": props.deck must be a list");
-  if (ndp != sp.ndeck && sp.kind == TTB_SUB_TRACK)
+  if (ndp != sp.ndeck && track)
     fail(L, what + ": props.deck lists " + std::to_string(ndp) + " decks, the layout " +
                 std::to_string(sp.ndeck));
   for (int j = 1; j <= TTB_SUB_MAX_BRIDGES; ++j) {
@@ -820,7 +839,15 @@ int l_substructure(lua_State *L) {
       for (int k = 0; k < 6; ++k) sub.props.push_back(0);
     }
   }
-  lua_pop(L, 2);
+  lua_pop(L, 1);
+  if (sp.kind != TTB_SUB_TRACK2) {
+    lua_getfield(L, pr, "I_s");
+    if (!lua_isnil(L, -1)) fail(L, what + ": props.I_s (the sleeper's roll inertia) belongs to "
+                                         "kind = \"track2\"");
+    lua_pop(L, 1);
+  }
+  sub.props.push_back(property(L, pr, "I_s", what));
+  lua_pop(L, 1);
   // the properties at the parameters' defaults, checked by the runtime's own rules
   {
     ttb_sub_props pr;
@@ -849,7 +876,9 @@ int l_field(lua_State *L) {
               order = luaL_checkinteger(L, 3);
   if (s < 0 || s >= lua_Integer(f.model.subs.size())) fail(L, "field: no such substructure");
   const Substructure &sub = f.model.subs[size_t(s)];
-  int nlines = sub.spec.kind == TTB_SUB_TRACK ? 1 + sub.spec.ndeck : 1;
+  int nlines = sub.spec.kind == TTB_SUB_TRACK    ? 1 + sub.spec.ndeck
+               : sub.spec.kind == TTB_SUB_TRACK2 ? 2 + 2 * sub.spec.ndeck
+                                                 : 1;
   if (line < 0 || line >= nlines)
     fail(L, "field: substructure '" + sub.name + "' has lines 0 to " + std::to_string(nlines - 1));
   if (order < 0 || order > 2) fail(L, "field: the order is 0 (deflection), 1 (slope) or 2 (curvature)");

@@ -54,6 +54,23 @@
  * A beam: [x_a, x_b] over supports at x_a, inner[], x_b (pinned), elements
  * per span, EI, mu, Rayleigh a, b.
  *
+ * TTB_SUB_TRACK2, a 3D track: two rails, right (s = +1) and left (s = -1)
+ * at lateral offsets s b_r, each its own line with the nodes of the track
+ * above (both alike), on sleepers rigid in roll: sleeper j has a vertical
+ * displacement w_s (mass m_s, the whole sleeper's) and a roll phi_s
+ * (inertia I_s; the sleeper's w at lateral offset y is w_s + y phi_s,
+ * y > 0 to the right), rail s's pad (k_p, c_p, per rail seat) joining its node
+ * to the sleeper's point w_s + s b_r phi_s. Under each sleeper end s the
+ * track's ballast per side: the ballast spring (k_b, c_b) from the point
+ * w_s + s b_b phi_s to that side's ballast mass m_b, on the subgrade
+ * (k_f, c_f), shear springs (k_w, c_w) to the neighbours on the same side.
+ * A bridge has two deck lines, one under each rail, both with the bridge's
+ * props (EI, mu, a, b per deck line; k_d, c_d per sleeper end); each
+ * sleeper end sits on its side's deck line as the layout says (BED,
+ * SPRING, LUMPED above, per side). Every property but I_s is per rail or
+ * per sleeper end as in the 2D track: a 3D track loaded alike on both
+ * rails is two 2D tracks, each with m_s / 2 (the roll stays 0).
+ *
  * DOF order: the rail's (w, theta) node by node, then sleepers, ballast, then
  * each deck's (w, theta) node by node (a beam: its nodes only). Held DOFs
  * (pinned or fixed) are not unknowns. Nodes are numbered from 0 along their
@@ -61,6 +78,11 @@
  * the sleeper above it, decks from 1: "rail_w_<node>", "rail_theta_<node>",
  * "sleeper_<j>", "ballast_<j>", "deck<k>_w_<node>", "deck<k>_theta_<node>",
  * "beam_w_<node>", "beam_theta_<node>".
+ * TTB_SUB_TRACK2: the right rail's nodes, the left's, each sleeper's (w_s,
+ * phi_s), the ballast masses sleeper by sleeper (right, left), each deck's
+ * right line then left line; "rail_r_w_<node>", "rail_l_theta_<node>",
+ * "sleeper_<j>", "sleeper_roll_<j>", "ballast_r_<j>", "ballast_l_<j>",
+ * "deck<k>_r_w_<node>", "deck<k>_l_theta_<node>".
  *
  * Thread safety: a ttb_sub is read only after ttb_sub_new; every kernel may
  * run concurrently on one ttb_sub with different work arrays.
@@ -80,7 +102,11 @@ extern "C" {
 #define TTB_SUB_MAX_BRIDGES 8
 #define TTB_SUB_MAX_INNER 16 /* inner supports of one deck or beam */
 
-typedef enum ttb_sub_kind { TTB_SUB_TRACK = 1, TTB_SUB_BEAM = 2 } ttb_sub_kind;
+typedef enum ttb_sub_kind {
+  TTB_SUB_TRACK = 1,  /* one rail (a 2D track: one rail's share) */
+  TTB_SUB_BEAM = 2,
+  TTB_SUB_TRACK2 = 3  /* two rails on sleepers rigid in roll (a 3D track) */
+} ttb_sub_kind;
 typedef enum ttb_rail_end { TTB_END_FREE = 0, TTB_END_PINNED = 1, TTB_END_FIXED = 2 } ttb_rail_end;
 typedef enum ttb_deck_layout {
   TTB_DECK_BED = 0,
@@ -110,6 +136,10 @@ typedef struct ttb_sub_spec {
   int elements;           /* per span */
   int ninner;
   double inner[TTB_SUB_MAX_INNER];
+  /* TTB_SUB_TRACK2 (the track's fields above apply too) */
+  double b_r;             /* the rails at lateral offsets +b_r (right), -b_r (left) [m], > 0 */
+  double b_b;             /* the ballast springs at +-b_b [m], > 0 (the model language's
+                             default: b_r) */
 } ttb_sub_spec;
 
 /* The properties: parameter values, per parameter set (run time). */
@@ -131,6 +161,7 @@ typedef struct ttb_sub_props {
   double k_f, c_f;        /* ballast to subgrade */
   double k_w, c_w;        /* ballast shear between neighbours */
   ttb_sub_deck_props deck[TTB_SUB_MAX_BRIDGES];
+  double I_s;             /* TTB_SUB_TRACK2: the sleeper's roll inertia [kg m^2] */
 } ttb_sub_props;
 
 typedef struct ttb_sub ttb_sub;

@@ -7,7 +7,9 @@
  *   M_e = diag(mu l/2, mu l^3/78, mu l/2, mu l^3/78)   (lumped, HRZ);
  * a link k, c between DOFs i and j adds k [1 -1; -1 1] to K and c [1 -1; -1 1]
  * to C on (i, j) (k on i alone when j is the ground); point masses add to
- * M's diagonal. Rayleigh damping per component: the rail's (a beam's)
+ * M's diagonal; a TRACK2's links with a sleeper's roll at an end add
+ * k e e^T, e = e_i + c_i e_roll - e_j (the lever c = +-b_r, +-b_b), and
+ * I_s on the roll. Rayleigh damping per component: the rail's (a beam's)
  * elements add a M_e + b K_e to C with the rail's a, b, deck k's elements
  * (and the ballast lumped on it, TTB_DECK_LUMPED: it moves with the deck)
  * with deck k's a, b; sleepers and ballast masses are damped by their
@@ -60,11 +62,12 @@ static int props_used(const ttb_sub *sub, const ttb_sub_props *pr, prop *p) {
   PROP("mu", "kg/m", pr->mu, MASS, 0);
   PROP("a", "1/s", pr->a, NONNEGATIVE, 0);
   PROP("b", "s", pr->b, NONNEGATIVE, 0);
-  if (sub->kind != TTB_SUB_TRACK) return n;
+  if (sub->kind == TTB_SUB_BEAM) return n;
   for (i = 0; i < sub->n; i++) ballast |= sub->dof_kind[i] == TTB_DOF_BALLAST;
   PROP("k_p", "N/m", pr->k_p, NONNEGATIVE, 0);
   PROP("c_p", "N s/m", pr->c_p, NONNEGATIVE, 0);
   PROP("m_s", "kg", pr->m_s, MASS, 0);
+  if (sub->kind == TTB_SUB_TRACK2) PROP("I_s", "kg m^2", pr->I_s, MASS, 0);
   PROP("k_b", "N/m", pr->k_b, NONNEGATIVE, 0);
   PROP("c_b", "N s/m", pr->c_b, NONNEGATIVE, 0);
   PROP("m_b", "kg", pr->m_b, ballast ? MASS : NONNEGATIVE, 0);
@@ -72,7 +75,7 @@ static int props_used(const ttb_sub *sub, const ttb_sub_props *pr, prop *p) {
   PROP("c_f", "N s/m", pr->c_f, NONNEGATIVE, 0);
   PROP("k_w", "N/m", pr->k_w, NONNEGATIVE, 0);
   PROP("c_w", "N s/m", pr->c_w, NONNEGATIVE, 0);
-  for (k = 0; k + 1 < sub->nlines; k++) {
+  for (k = 0; k < (sub->kind == TTB_SUB_TRACK2 ? (sub->nlines - 2) / 2 : sub->nlines - 1); k++) {
     const ttb_sub_deck_props *d = &pr->deck[k];
     PROP("EI", "N m^2", d->EI, NONNEGATIVE, k + 1);
     PROP("mu", "kg/m", d->mu, MASS, k + 1);
@@ -88,7 +91,7 @@ static int props_used(const ttb_sub *sub, const ttb_sub_props *pr, prop *p) {
 /* TTB_EINVAL naming the first property of pr that is not what it must be
    (masses: positive when `masses`, otherwise finite). */
 static int check(const ttb_sub *sub, const ttb_sub_props *pr, int masses, ttb_error *err) {
-  prop p[16 + 6 * TTB_SUB_MAX_BRIDGES];
+  prop p[17 + 6 * TTB_SUB_MAX_BRIDGES];
   const int n = props_used(sub, pr, p);
   int i;
   for (i = 0; i < n; i++) {
@@ -143,10 +146,23 @@ static void elements(const ttb_sub *sub, const ttb_sub_props *pr, int l, double 
   }
 }
 
-/* v += s [1 -1; -1 1] on (i, j). */
-static void add_link(const ttb_sub *sub, double *v, int i, int j, double s) {
-  add(sub, v, i, i, s), add(sub, v, j, j, s);
-  add(sub, v, i, j, -s), add(sub, v, j, i, -s);
+/* v += s [1 -1; -1 1] on (i, j); with levers (a TRACK2's rolls) v += s
+   e e^T, e = e_i + ci e_ir - e_j - cj e_jr. */
+static void add_link(const ttb_sub *sub, double *v, const ttb_sub_link *ln, double s) {
+  const int i = ln->i, j = ln->j;
+  if (ln->ir < 0 && ln->jr < 0) {
+    add(sub, v, i, i, s), add(sub, v, j, j, s);
+    add(sub, v, i, j, -s), add(sub, v, j, i, -s);
+    return;
+  }
+  {
+    const int d[4] = {i, ln->ir, j, ln->jr};
+    const double e[4] = {1, ln->ci, -1, -ln->cj};
+    int r, q;
+    for (r = 0; r < 4; r++)
+      for (q = 0; q < 4; q++)
+        if (d[r] >= 0 && d[q] >= 0) add(sub, v, d[r], d[q], s * (e[r] * e[q]));
+  }
 }
 
 static void links(const ttb_sub *sub, const ttb_sub_props *pr, double *K, double *C) {
@@ -161,8 +177,8 @@ static void links(const ttb_sub *sub, const ttb_sub_props *pr, double *K, double
     case TTB_LINK_BED: k = pr->deck[ln->deck].k_d, c = pr->deck[ln->deck].c_d; break;
     case TTB_LINK_SHEAR: k = pr->k_w, c = pr->c_w; break;
     }
-    add_link(sub, K, ln->i, ln->j, k);
-    add_link(sub, C, ln->i, ln->j, c);
+    add_link(sub, K, ln, k);
+    add_link(sub, C, ln, c);
   }
 }
 
@@ -170,7 +186,9 @@ static void points(const ttb_sub *sub, const ttb_sub_props *pr, double *M, doubl
   int i;
   for (i = 0; i < sub->npoints; i++) {
     const ttb_sub_point *pt = &sub->point[i];
-    const double m = pt->kind == TTB_POINT_SLEEPER ? pr->m_s : pr->m_b;
+    const double m = pt->kind == TTB_POINT_SLEEPER ? pr->m_s
+                     : pt->kind == TTB_POINT_ROLL  ? pr->I_s
+                                                   : pr->m_b;
     if (pt->dof < 0) continue;
     M[pt->dof] += m;
     if (pt->kind == TTB_POINT_LUMPED) add(sub, C, pt->dof, pt->dof, pr->deck[pt->deck].a * m);

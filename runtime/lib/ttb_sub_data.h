@@ -15,7 +15,7 @@
 
 #include "ttb_substructure.h"
 
-#define TTB_SUB_MAX_LINES (1 + TTB_SUB_MAX_BRIDGES)
+#define TTB_SUB_MAX_LINES (2 + 2 * TTB_SUB_MAX_BRIDGES) /* a TRACK2: two rails, two lines a deck */
 #define TTB_SUB_MAX_DOF 2000000
 #define TTB_SUB_SNAP 1e-9 /* positions nearer than TTB_SUB_SNAP l_s (a track) are one */
 
@@ -35,16 +35,23 @@ typedef enum ttb_sub_link_kind {
   TTB_LINK_SHEAR     /* k_w, c_w: ballast - ballast */
 } ttb_sub_link_kind;
 
+/* A link stretches by (u_i + ci u_ir) - (u_j + cj u_jr): ir, jr a sleeper's
+   roll and ci, cj the lever arms of the ends (TTB_SUB_TRACK2), -1 and 0
+   otherwise; it adds k v v^T to K (c v v^T to C), v = e_i + ci e_ir - e_j
+   - cj e_jr. */
 typedef struct ttb_sub_link {
   int i, j; /* the DOFs joined, -1 held or the ground */
   int kind; /* ttb_sub_link_kind */
   int deck; /* TTB_LINK_BED: its deck */
+  int ir, jr;     /* the rolls at the ends, -1 none */
+  double ci, cj;  /* their lever arms [m] */
 } ttb_sub_link;
 
 typedef enum ttb_sub_point_kind {
   TTB_POINT_SLEEPER, /* m_s */
   TTB_POINT_BALLAST, /* m_b on its own DOF */
-  TTB_POINT_LUMPED   /* m_b on deck w, in the deck's Rayleigh mass */
+  TTB_POINT_LUMPED,  /* m_b on deck w, in the deck's Rayleigh mass */
+  TTB_POINT_ROLL     /* I_s on a sleeper's roll (TTB_SUB_TRACK2) */
 } ttb_sub_point_kind;
 
 typedef struct ttb_sub_point {
@@ -58,7 +65,8 @@ typedef enum ttb_sub_dof_kind {
   TTB_DOF_W,       /* w at node index of line */
   TTB_DOF_THETA,   /* theta at node index of line */
   TTB_DOF_SLEEPER, /* sleeper index */
-  TTB_DOF_BALLAST  /* the ballast under sleeper index */
+  TTB_DOF_BALLAST, /* the ballast under sleeper index (TRACK2: line 0 right, 1 left) */
+  TTB_DOF_ROLL     /* a sleeper's roll (TTB_SUB_TRACK2) */
 } ttb_sub_dof_kind;
 
 struct ttb_sub {
@@ -68,7 +76,7 @@ struct ttb_sub {
   ttb_sub_link *link;
   ttb_sub_point *point;
   unsigned char *dof_kind; /* n: ttb_sub_dof_kind */
-  unsigned char *dof_line; /* n: the line of a w or theta */
+  unsigned char *dof_line; /* n: the line of a w or theta, a TRACK2 ballast's side */
   int *dof_index;          /* n: its node or sleeper */
   ttb_sparsity pattern;    /* of K and C */
   int *colind, *row;       /* the pattern's arrays */

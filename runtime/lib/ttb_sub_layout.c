@@ -97,15 +97,15 @@ static int rail(ttb_sub *sub, const ttb_sub_spec *s, sleepers *sl, char *held_w,
   return 0;
 }
 
-/* Deck k's nodes (line k + 1): its sleepers' positions and its supports
-   merged; held_w marks the supports. */
-static int deck(ttb_sub *sub, const ttb_sub_spec *s, sleepers *sl, int k, char *held_w) {
+/* Deck k's nodes (line l: k + 1, a TRACK2's 2 + 2 k): its sleepers'
+   positions and its supports merged; held_w marks the supports. */
+static int deck(ttb_sub *sub, const ttb_sub_spec *s, sleepers *sl, int k, int l, char *held_w) {
   const ttb_sub_deck *d = &s->deck[k];
   const double tol = TTB_SUB_SNAP * s->l_s;
   double sup[TTB_SUB_MAX_INNER + 2];
   const int nsup = d->ninner + 2;
   int first = -1, nsl = 0, j, a = 0, b = 0, n = 0;
-  ttb_sub_line *ln = &sub->line[k + 1];
+  ttb_sub_line *ln = &sub->line[l];
   sup[0] = d->from, sup[nsup - 1] = d->to;
   memcpy(sup + 1, d->inner, sizeof *sup * (size_t)d->ninner);
   for (j = 0; j < sl->n; j++)
@@ -134,9 +134,16 @@ static void sleeper_decks(const ttb_sub_spec *s, sleepers *sl) {
   }
 }
 
-static void add_link(ttb_sub *sub, int i, int j, int kind, int dk) {
+/* A link stretching by (u_i + ci u_ir) - (u_j + cj u_jr) (ir, jr -1: none). */
+static void add_lever(ttb_sub *sub, int i, int ir, double ci, int j, int jr, double cj, int kind,
+                      int dk) {
   ttb_sub_link *ln = &sub->link[sub->nlinks++];
   ln->i = i, ln->j = j, ln->kind = kind, ln->deck = dk;
+  ln->ir = ir, ln->jr = jr, ln->ci = ci, ln->cj = cj;
+}
+
+static void add_link(ttb_sub *sub, int i, int j, int kind, int dk) {
+  add_lever(sub, i, -1, 0, j, -1, 0, kind, dk);
 }
 
 static void add_point(ttb_sub *sub, int dof, int kind, int dk) {
@@ -208,13 +215,108 @@ static int build_track(ttb_sub *sub, const ttb_sub_spec *s) {
     sl.ballast[j] = own ? number(sub, 0, TTB_DOF_BALLAST, 0, j) : -1;
   }
   for (k = 0; k < s->ndeck; k++) {
-    if (deck(sub, s, &sl, k, held_w)) goto done;
+    if (deck(sub, s, &sl, k, k + 1, held_w)) goto done;
     number_line(sub, k + 1, held_w, NULL);
   }
   links(sub, s, &sl);
   rc = 0;
 done:
   sleepers_free(&sl);
+  free(held_w);
+  free(held_th);
+  return rc;
+}
+
+/* A TRACK2's links and point masses: per sleeper j and side (0 right, sign
+   +1; 1 left, -1) the pad from rail side's node to the sleeper's point at
+   sign b_r, the ballast spring from its point at sign b_b, and below it
+   that side's ballast or deck line as the layout says. */
+static void links2(ttb_sub *sub, const ttb_sub_spec *s, const sleepers *sl, const int *roll,
+                   const int *ballast) {
+  int j, side;
+  for (j = 0; j < sl->n; j++) {
+    const int k = sl->deck[j];
+    const int layout = k >= 0 ? (int)s->deck[k].layout : -1;
+    add_point(sub, sl->dof[j], TTB_POINT_SLEEPER, -1);
+    add_point(sub, roll[j], TTB_POINT_ROLL, -1);
+    for (side = 0; side < 2; side++) {
+      const double sign = side ? -1.0 : 1.0;
+      const int deck_w = k >= 0 ? sub->line[2 + 2 * k + side].dof_w[sl->deck_node[j]] : -1;
+      const int b = ballast[2 * j + side];
+      add_lever(sub, sub->line[side].dof_w[sl->rail_node[j]], -1, 0, sl->dof[j], roll[j],
+                sign * s->b_r, TTB_LINK_PAD, -1);
+      if (layout == TTB_DECK_SPRING || layout == TTB_DECK_LUMPED) {
+        add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, deck_w, -1, 0, TTB_LINK_BALLAST, k);
+        if (layout == TTB_DECK_LUMPED) add_point(sub, deck_w, TTB_POINT_LUMPED, k);
+        continue;
+      }
+      add_point(sub, b, TTB_POINT_BALLAST, -1);
+      add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, b, -1, 0, TTB_LINK_BALLAST, k);
+      if (k < 0) add_link(sub, b, -1, TTB_LINK_SUBGRADE, -1);
+      else add_link(sub, b, deck_w, TTB_LINK_BED, k);
+      if (j + 1 < sl->n && ballast[2 * (j + 1) + side] >= 0 && sl->deck[j + 1] == k)
+        add_link(sub, b, ballast[2 * (j + 1) + side], TTB_LINK_SHEAR, -1);
+    }
+  }
+}
+
+/* Line `to` a copy of line `from`'s nodes (its DOFs numbered apart). */
+static int copy_line(ttb_sub *sub, int from, int to) {
+  const ttb_sub_line *a = &sub->line[from];
+  if (line_alloc(&sub->line[to], a->nnode, a->props)) return -1;
+  memcpy(sub->line[to].x, a->x, sizeof *a->x * (size_t)a->nnode);
+  return 0;
+}
+
+/* A TRACK2: the track's nodes on two rails, two deck lines a deck. */
+static int build_track2(ttb_sub *sub, const ttb_sub_spec *s) {
+  sleepers sl = {0};
+  char *held_w = NULL, *held_th = NULL;
+  int *roll = NULL, *ballast = NULL;
+  long cap;
+  int j, k, side, rc = -1, maxnode;
+  sl.n = ttb_sub_sleepers(s, NULL);
+  sl.p = malloc(sizeof *sl.p * (size_t)sl.n);
+  sl.rail_node = malloc(sizeof(int) * (size_t)sl.n), sl.deck = malloc(sizeof(int) * (size_t)sl.n);
+  sl.deck_node = malloc(sizeof(int) * (size_t)sl.n), sl.dof = malloc(sizeof(int) * (size_t)sl.n);
+  roll = malloc(sizeof(int) * (size_t)sl.n), ballast = malloc(sizeof(int) * 2 * (size_t)sl.n);
+  if (!sl.p || !sl.rail_node || !sl.deck || !sl.deck_node || !sl.dof || !roll || !ballast)
+    goto done;
+  ttb_sub_sleepers(s, sl.p);
+  sleeper_decks(s, &sl);
+  maxnode = 1 + ttb_sub_piece(s, sl.p[0] - s->x_a) + (sl.n - 1) * s->rail_per_bay +
+            ttb_sub_piece(s, s->x_b - sl.p[sl.n - 1]);
+  if (maxnode < sl.n + TTB_SUB_MAX_INNER + 2) maxnode = sl.n + TTB_SUB_MAX_INNER + 2;
+  held_w = malloc((size_t)maxnode), held_th = malloc((size_t)maxnode);
+  if (!held_w || !held_th || rail(sub, s, &sl, held_w, held_th) || copy_line(sub, 0, 1)) goto done;
+  sub->nlines = 2 + 2 * s->ndeck;
+  cap = 4L * sub->line[0].nnode + 4L * sl.n;
+  for (k = 0; k < s->ndeck; k++) cap += 4L * (sl.n + s->deck[k].ninner + 2);
+  if (alloc_dofs(sub, cap, 8 * sl.n, 4 * sl.n)) goto done;
+  number_line(sub, 0, held_w, held_th);
+  number_line(sub, 1, held_w, held_th);
+  for (j = 0; j < sl.n; j++) {
+    sl.dof[j] = number(sub, 0, TTB_DOF_SLEEPER, 0, j);
+    roll[j] = number(sub, 0, TTB_DOF_ROLL, 0, j);
+  }
+  for (j = 0; j < sl.n; j++) {
+    const int k = sl.deck[j];
+    const int own = k < 0 || s->deck[k].layout == TTB_DECK_BED;
+    for (side = 0; side < 2; side++)
+      ballast[2 * j + side] = own ? number(sub, 0, TTB_DOF_BALLAST, side, j) : -1;
+  }
+  for (k = 0; k < s->ndeck; k++) {
+    if (deck(sub, s, &sl, k, 2 + 2 * k, held_w) || copy_line(sub, 2 + 2 * k, 3 + 2 * k))
+      goto done;
+    number_line(sub, 2 + 2 * k, held_w, NULL);
+    number_line(sub, 3 + 2 * k, held_w, NULL);
+  }
+  links2(sub, s, &sl, roll, ballast);
+  rc = 0;
+done:
+  sleepers_free(&sl);
+  free(roll);
+  free(ballast);
   free(held_w);
   free(held_th);
   return rc;
@@ -246,7 +348,9 @@ ttb_sub *ttb_sub_new(const ttb_sub_spec *s, ttb_error *err) {
   if (ttb_sub_check_spec(s, err)) return NULL;
   if (!(sub = calloc(1, sizeof *sub))) goto nomem;
   sub->kind = s->kind;
-  rc = s->kind == TTB_SUB_TRACK ? build_track(sub, s) : build_beam(sub, s);
+  rc = s->kind == TTB_SUB_TRACK    ? build_track(sub, s)
+       : s->kind == TTB_SUB_TRACK2 ? build_track2(sub, s)
+                                   : build_beam(sub, s);
   if (rc) goto nomem;
   if (sub->n > TTB_SUB_MAX_DOF) {
     ttb_sub_too_many(err, sub->n);
@@ -288,8 +392,14 @@ const ttb_sparsity *ttb_sub_pattern(const ttb_sub *sub) { return &sub->pattern; 
 
 const char *ttb_sub_dof_name(const ttb_sub *sub, int i, char *buf, size_t size) {
   const int kind = sub->dof_kind[i], l = sub->dof_line[i], idx = sub->dof_index[i];
-  const char *what = kind == TTB_DOF_W ? "w" : "theta";
+  const char *what = kind == TTB_DOF_W ? "w" : "theta", *side = l % 2 ? "l" : "r";
   if (kind == TTB_DOF_SLEEPER) snprintf(buf, size, "sleeper_%d", idx);
+  else if (kind == TTB_DOF_ROLL) snprintf(buf, size, "sleeper_roll_%d", idx);
+  else if (kind == TTB_DOF_BALLAST && sub->kind == TTB_SUB_TRACK2)
+    snprintf(buf, size, "ballast_%s_%d", side, idx);
+  else if (sub->kind == TTB_SUB_TRACK2 && l < 2) snprintf(buf, size, "rail_%s_%s_%d", side, what, idx);
+  else if (sub->kind == TTB_SUB_TRACK2)
+    snprintf(buf, size, "deck%d_%s_%s_%d", (l - 2) / 2 + 1, side, what, idx);
   else if (kind == TTB_DOF_BALLAST) snprintf(buf, size, "ballast_%d", idx);
   else if (sub->kind == TTB_SUB_BEAM) snprintf(buf, size, "beam_%s_%d", what, idx);
   else if (l == 0) snprintf(buf, size, "rail_%s_%d", what, idx);
@@ -298,10 +408,13 @@ const char *ttb_sub_dof_name(const ttb_sub *sub, int i, char *buf, size_t size) 
 }
 
 const char *ttb_sub_dof_unit(const ttb_sub *sub, int i) {
-  return sub->dof_kind[i] == TTB_DOF_THETA ? "rad" : "m";
+  const int k = sub->dof_kind[i];
+  return k == TTB_DOF_THETA || k == TTB_DOF_ROLL ? "rad" : "m";
 }
 
-int ttb_sub_dof_vertical(const ttb_sub *sub, int i) { return sub->dof_kind[i] != TTB_DOF_THETA; }
+int ttb_sub_dof_vertical(const ttb_sub *sub, int i) {
+  return sub->dof_kind[i] != TTB_DOF_THETA && sub->dof_kind[i] != TTB_DOF_ROLL;
+}
 
 void ttb_sub_line_range(const ttb_sub *sub, int l, double *from, double *to) {
   const ttb_sub_line *ln = &sub->line[l];

@@ -1,7 +1,8 @@
 /*
  * ttb_sub_pattern.c: the one sparsity pattern of a substructure's K and C
  * (CSC, rows ascending in each column): entry (i, j) where DOFs i and j
- * share an element of a line or a link, and every diagonal entry.
+ * share an element of a line or a link (a TRACK2's links join a sleeper's
+ * roll too), and every diagonal entry.
  * The couplings are visited twice, once to count each column's entries and
  * once to list them; each column is then sorted and its repeats dropped.
  */
@@ -34,7 +35,9 @@ static void couplings(const ttb_sub *sub, collect *c) {
     }
   for (i = 0; i < sub->nlinks; i++) {
     const ttb_sub_link *k = &sub->link[i];
-    visit(c, k->i, k->i), visit(c, k->j, k->j), visit(c, k->i, k->j), visit(c, k->j, k->i);
+    const int d[4] = {k->i, k->j, k->ir, k->jr};
+    for (r = 0; r < 4; r++)
+      for (q = 0; q < 4; q++) visit(c, d[r], d[q]);
   }
 }
 

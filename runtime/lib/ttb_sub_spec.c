@@ -110,6 +110,12 @@ static int check_deck(const ttb_sub_spec *s, int k, ttb_error *err) {
 static int check_track(const ttb_sub_spec *s, ttb_error *err) {
   double span = s->x_b - s->x_a, bays, elements;
   int k, rc;
+  if (s->kind == TTB_SUB_TRACK2 && !(s->b_r > 0 && isfinite(s->b_r)))
+    return ttb_fail(err, TTB_EINVAL, "substructure: half the rail spacing b_r = %g m must be "
+                    "positive and finite", s->b_r);
+  if (s->kind == TTB_SUB_TRACK2 && !(s->b_b > 0 && isfinite(s->b_b)))
+    return ttb_fail(err, TTB_EINVAL, "substructure: the ballast springs' offset b_b = %g m must "
+                    "be positive and finite", s->b_b);
   if (!(s->l_s > 0 && isfinite(s->l_s)))
     return ttb_fail(err, TTB_EINVAL, "substructure: sleeper spacing l_s = %g m must be positive "
                     "and finite", s->l_s);
@@ -131,8 +137,12 @@ static int check_track(const ttb_sub_spec *s, ttb_error *err) {
   bays = floor((span - s->sleeper_offset) / s->l_s + TTB_SUB_SNAP);
   elements = bays * s->rail_per_bay + ttb_sub_piece(s, s->sleeper_offset) +
              ttb_sub_piece(s, span - s->sleeper_offset - bays * s->l_s);
-  if (2 * (elements + 1) - 4 + (bays + 1) > TTB_SUB_MAX_DOF)
-    return ttb_sub_too_many(err, 2 * (elements + 1) - 4 + (bays + 1));
+  {
+    /* a TRACK2 has two rails and two DOFs a sleeper */
+    const double rails = s->kind == TTB_SUB_TRACK2 ? 2 : 1;
+    const double n = rails * (2 * (elements + 1) - 4 + (bays + 1));
+    if (n > TTB_SUB_MAX_DOF) return ttb_sub_too_many(err, n);
+  }
   if (s->ndeck < 0 || s->ndeck > TTB_SUB_MAX_BRIDGES)
     return ttb_fail(err, TTB_EINVAL, "substructure: %d decks: give 0 to %d", s->ndeck,
                     TTB_SUB_MAX_BRIDGES);
@@ -157,14 +167,15 @@ static int check_beam(const ttb_sub_spec *s, ttb_error *err) {
 }
 
 int ttb_sub_check_spec(const ttb_sub_spec *s, ttb_error *err) {
-  if (s->kind != TTB_SUB_TRACK && s->kind != TTB_SUB_BEAM)
-    return ttb_fail(err, TTB_EINVAL, "substructure: kind %d: give TTB_SUB_TRACK (%d) or "
-                    "TTB_SUB_BEAM (%d)", (int)s->kind, TTB_SUB_TRACK, TTB_SUB_BEAM);
+  if (s->kind != TTB_SUB_TRACK && s->kind != TTB_SUB_BEAM && s->kind != TTB_SUB_TRACK2)
+    return ttb_fail(err, TTB_EINVAL, "substructure: kind %d: give TTB_SUB_TRACK (%d), "
+                    "TTB_SUB_BEAM (%d) or TTB_SUB_TRACK2 (%d)", (int)s->kind, TTB_SUB_TRACK,
+                    TTB_SUB_BEAM, TTB_SUB_TRACK2);
   if (!finite2(s->x_a, s->x_b))
     return ttb_fail(err, TTB_EINVAL, "substructure: line [%g, %g] m: its ends must be finite",
                     s->x_a, s->x_b);
   if (!(s->x_a < s->x_b))
     return ttb_fail(err, TTB_EINVAL, "substructure: line [%g, %g] m: its ends do not increase",
                     s->x_a, s->x_b);
-  return s->kind == TTB_SUB_TRACK ? check_track(s, err) : check_beam(s, err);
+  return s->kind == TTB_SUB_BEAM ? check_beam(s, err) : check_track(s, err);
 }
