@@ -239,12 +239,15 @@ static void links2(ttb_sub *sub, const ttb_sub_spec *s, const sleepers *sl, cons
     const int layout = k >= 0 ? (int)s->deck[k].layout : -1;
     add_point(sub, sl->dof[j], TTB_POINT_SLEEPER, -1);
     add_point(sub, roll[j], TTB_POINT_ROLL, -1);
+    /* both pads, then both ballast springs: their (w_s, phi_s) entries
+       cancel exactly (+k b - k b, added in turn) */
+    for (side = 0; side < 2; side++)
+      add_lever(sub, sub->line[side].dof_w[sl->rail_node[j]], -1, 0, sl->dof[j], roll[j],
+                (side ? -1.0 : 1.0) * s->b_r, TTB_LINK_PAD, -1);
     for (side = 0; side < 2; side++) {
       const double sign = side ? -1.0 : 1.0;
       const int deck_w = k >= 0 ? sub->line[2 + 2 * k + side].dof_w[sl->deck_node[j]] : -1;
       const int b = ballast[2 * j + side];
-      add_lever(sub, sub->line[side].dof_w[sl->rail_node[j]], -1, 0, sl->dof[j], roll[j],
-                sign * s->b_r, TTB_LINK_PAD, -1);
       if (layout == TTB_DECK_SPRING || layout == TTB_DECK_LUMPED) {
         add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, deck_w, -1, 0, TTB_LINK_BALLAST, k);
         if (layout == TTB_DECK_LUMPED) add_point(sub, deck_w, TTB_POINT_LUMPED, k);
