@@ -823,9 +823,12 @@ int l_substructure(lua_State *L) {
   int dp = lua_gettop(L);
   int ndp = lua_istable(L, dp) ? int(luaL_len(L, dp)) : 0;
   if (!lua_isnil(L, dp) && !lua_istable(L, dp)) fail(L, what + ": props.deck must be a list");
-  if (ndp != sp.ndeck && track)
+  // a 3D track (track2): two deck lines a bridge, props.deck[2 j - 1] right, [2 j] left
+  const int want = sp.kind == TTB_SUB_TRACK2 ? 2 * sp.ndeck : sp.ndeck;
+  if (ndp != want && track)
     fail(L, what + ": props.deck lists " + std::to_string(ndp) + " decks, the layout " +
-                std::to_string(sp.ndeck));
+                std::to_string(want) + (sp.kind == TTB_SUB_TRACK2 ? " (right and left for each "
+                                                                   "of its decks)" : ""));
   for (int j = 1; j <= TTB_SUB_MAX_BRIDGES; ++j) {
     if (j <= ndp) {
       lua_rawgeti(L, dp, j);

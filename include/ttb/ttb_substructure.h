@@ -64,10 +64,11 @@
  * track's ballast per side: the ballast spring (k_b, c_b) from the point
  * w_s + s b_b phi_s to that side's ballast mass m_b, on the subgrade
  * (k_f, c_f), shear springs (k_w, c_w) to the neighbours on the same side.
- * A bridge has two deck lines, one under each rail, both with the bridge's
- * props (EI, mu, a, b per deck line; k_d, c_d per sleeper end); each
- * sleeper end sits on its side's deck line as the layout says (BED,
- * SPRING, LUMPED above, per side). Every property but I_s is per rail or
+ * A bridge j (from 0, at most TTB_SUB_MAX_BRIDGES / 2) has two deck lines,
+ * one under each rail, each with its own props: deck[2 j] the right line's,
+ * deck[2 j + 1] the left's (EI, mu, a, b of the line; k_d, c_d per sleeper
+ * end); each sleeper end sits on its side's deck line as the layout says
+ * (BED, SPRING, LUMPED above, per side). Every property but I_s is per rail or
  * per sleeper end as in the 2D track: a 3D track loaded alike on both
  * rails is two 2D tracks, each with m_s / 2 (the roll stays 0).
  *
@@ -160,7 +161,7 @@ typedef struct ttb_sub_props {
   double m_b;             /* ballast */
   double k_f, c_f;        /* ballast to subgrade */
   double k_w, c_w;        /* ballast shear between neighbours */
-  ttb_sub_deck_props deck[TTB_SUB_MAX_BRIDGES];
+  ttb_sub_deck_props deck[TTB_SUB_MAX_BRIDGES]; /* TRACK2: [2 j] right, [2 j + 1] left line */
   double I_s;             /* TTB_SUB_TRACK2: the sleeper's roll inertia [kg m^2] */
 } ttb_sub_props;
 

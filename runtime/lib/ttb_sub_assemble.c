@@ -51,12 +51,14 @@ typedef struct prop {
   double v;
   int must;
   int deck; /* 1 + its deck, 0 the rail's or beam's */
+  int side; /* a TRACK2's deck line: 0 right, 1 left; -1 */
 } prop;
 
 /* The properties sub uses, into p; their number. */
 static int props_used(const ttb_sub *sub, const ttb_sub_props *pr, prop *p) {
-  int n = 0, k, ballast = 0, i;
-#define PROP(nm, unit, val, must, deck) (p[n++] = (prop){nm, unit, val, must, deck})
+  int n = 0, k, ballast = 0, i, side = -1;
+  const int two = sub->kind == TTB_SUB_TRACK2; /* deck lines: props deck[2 j + side] */
+#define PROP(nm, unit, val, must, deck) (p[n++] = (prop){nm, unit, val, must, deck, side})
   PROP("g", "m/s^2", pr->g, FINITE, 0);
   PROP("EI", "N m^2", pr->EI, NONNEGATIVE, 0);
   PROP("mu", "kg/m", pr->mu, MASS, 0);
@@ -75,14 +77,16 @@ static int props_used(const ttb_sub *sub, const ttb_sub_props *pr, prop *p) {
   PROP("c_f", "N s/m", pr->c_f, NONNEGATIVE, 0);
   PROP("k_w", "N/m", pr->k_w, NONNEGATIVE, 0);
   PROP("c_w", "N s/m", pr->c_w, NONNEGATIVE, 0);
-  for (k = 0; k < (sub->kind == TTB_SUB_TRACK2 ? (sub->nlines - 2) / 2 : sub->nlines - 1); k++) {
+  for (k = 0; k < sub->nlines - 1 - two; k++) {
     const ttb_sub_deck_props *d = &pr->deck[k];
-    PROP("EI", "N m^2", d->EI, NONNEGATIVE, k + 1);
-    PROP("mu", "kg/m", d->mu, MASS, k + 1);
-    PROP("a", "1/s", d->a, NONNEGATIVE, k + 1);
-    PROP("b", "s", d->b, NONNEGATIVE, k + 1);
-    PROP("k_d", "N/m", d->k_d, NONNEGATIVE, k + 1);
-    PROP("c_d", "N s/m", d->c_d, NONNEGATIVE, k + 1);
+    const int j = two ? k / 2 + 1 : k + 1;
+    side = two ? k % 2 : -1;
+    PROP("EI", "N m^2", d->EI, NONNEGATIVE, j);
+    PROP("mu", "kg/m", d->mu, MASS, j);
+    PROP("a", "1/s", d->a, NONNEGATIVE, j);
+    PROP("b", "s", d->b, NONNEGATIVE, j);
+    PROP("k_d", "N/m", d->k_d, NONNEGATIVE, j);
+    PROP("c_d", "N s/m", d->c_d, NONNEGATIVE, j);
   }
 #undef PROP
   return n;
@@ -101,7 +105,9 @@ static int check(const ttb_sub *sub, const ttb_sub_props *pr, int masses, ttb_er
     char deck[32] = "";
     if (isfinite(p[i].v) && (must == FINITE || (must == MASS ? p[i].v > 0 : p[i].v >= 0)))
       continue;
-    if (p[i].deck) snprintf(deck, sizeof deck, "deck %d's ", p[i].deck);
+    if (p[i].deck)
+      snprintf(deck, sizeof deck, "deck %d%s's ", p[i].deck,
+               p[i].side < 0 ? "" : p[i].side ? " left" : " right");
     return ttb_fail(err, TTB_EINVAL, "substructure: %s%s = %g %s must be %s", deck, p[i].name,
                     p[i].v, p[i].unit, what);
   }

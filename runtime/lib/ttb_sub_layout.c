@@ -247,16 +247,16 @@ static void links2(ttb_sub *sub, const ttb_sub_spec *s, const sleepers *sl, cons
     for (side = 0; side < 2; side++) {
       const double sign = side ? -1.0 : 1.0;
       const int deck_w = k >= 0 ? sub->line[2 + 2 * k + side].dof_w[sl->deck_node[j]] : -1;
-      const int b = ballast[2 * j + side];
+      const int b = ballast[2 * j + side], dp = k >= 0 ? 2 * k + side : -1; /* its props */
       if (layout == TTB_DECK_SPRING || layout == TTB_DECK_LUMPED) {
-        add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, deck_w, -1, 0, TTB_LINK_BALLAST, k);
-        if (layout == TTB_DECK_LUMPED) add_point(sub, deck_w, TTB_POINT_LUMPED, k);
+        add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, deck_w, -1, 0, TTB_LINK_BALLAST, dp);
+        if (layout == TTB_DECK_LUMPED) add_point(sub, deck_w, TTB_POINT_LUMPED, dp);
         continue;
       }
       add_point(sub, b, TTB_POINT_BALLAST, -1);
-      add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, b, -1, 0, TTB_LINK_BALLAST, k);
+      add_lever(sub, sl->dof[j], roll[j], sign * s->b_b, b, -1, 0, TTB_LINK_BALLAST, dp);
       if (k < 0) add_link(sub, b, -1, TTB_LINK_SUBGRADE, -1);
-      else add_link(sub, b, deck_w, TTB_LINK_BED, k);
+      else add_link(sub, b, deck_w, TTB_LINK_BED, dp);
       if (j + 1 < sl->n && ballast[2 * (j + 1) + side] >= 0 && sl->deck[j + 1] == k)
         add_link(sub, b, ballast[2 * (j + 1) + side], TTB_LINK_SHEAR, -1);
     }
@@ -311,6 +311,7 @@ static int build_track2(ttb_sub *sub, const ttb_sub_spec *s) {
   for (k = 0; k < s->ndeck; k++) {
     if (deck(sub, s, &sl, k, 2 + 2 * k, held_w) || copy_line(sub, 2 + 2 * k, 3 + 2 * k))
       goto done;
+    sub->line[2 + 2 * k].props = 2 * k, sub->line[3 + 2 * k].props = 2 * k + 1;
     number_line(sub, 2 + 2 * k, held_w, NULL);
     number_line(sub, 3 + 2 * k, held_w, NULL);
   }

@@ -146,6 +146,10 @@ static int check_track(const ttb_sub_spec *s, ttb_error *err) {
   if (s->ndeck < 0 || s->ndeck > TTB_SUB_MAX_BRIDGES)
     return ttb_fail(err, TTB_EINVAL, "substructure: %d decks: give 0 to %d", s->ndeck,
                     TTB_SUB_MAX_BRIDGES);
+  if (s->kind == TTB_SUB_TRACK2 && s->ndeck > TTB_SUB_MAX_BRIDGES / 2)
+    return ttb_fail(err, TTB_EINVAL, "substructure: %d decks: give 0 to %d on a 3D track (each "
+                    "takes two deck properties, right and left)", s->ndeck,
+                    TTB_SUB_MAX_BRIDGES / 2);
   for (k = 0; k < s->ndeck; k++)
     if ((rc = check_deck(s, k, err))) return rc;
   return 0;

@@ -49,7 +49,8 @@ static ttb_sub_props track_props(void) {
   pr.m_b = 530, pr.k_f = 6.5e7, pr.c_f = 3.1e4, pr.k_w = 7.8e7, pr.c_w = 8e4;
   for (k = 0; k < TTB_SUB_MAX_BRIDGES; k++) {
     ttb_sub_deck_props *d = &pr.deck[k];
-    d->EI = 3e9 * (k + 1), d->mu = 6e3, d->a = 0.3, d->b = 1e-3, d->k_d = 1e9, d->c_d = 1e5;
+    d->EI = 3e9 * (k + 1), d->mu = 6e3 + 100 * k, d->a = 0.3, d->b = 1e-3, d->k_d = 1e9 + 1e7 * k;
+    d->c_d = 1e5;
   }
   return pr;
 }
@@ -159,6 +160,7 @@ static void test_symmetric(void) {
   const double loads[][3] = {{2.1, -8e4, 0}, {7.45, -1.1e5, 0}, {13.3, -9e4, 0}, {20.0, 2e3, 1}};
   unsigned seed = 11;
   p2.m_s = p3.m_s / 2;
+  for (k = 0; k < 3; k++) p3.deck[2 * k] = p3.deck[2 * k + 1] = p2.deck[k];
   w2 = assemble(a, &p2), w3 = assemble(b, &p3);
   CHECK_INT(ttb_sub_nlines(b), 2 + 2 * 3);
   CHECK_INT(n3, 2 * n2); /* a sleeper's two DOFs, the 2D track's two */
@@ -229,7 +231,7 @@ static void test_antisymmetric(void) {
     s.kind = TTB_SUB_TRACK2, s.x_a = 0, s.x_b = L, s.l_s = 0.6, s.sleeper_offset = 0.3;
     s.rail_per_bay = 1, s.ends = TTB_END_PINNED, s.b_r = B_R, s.b_b = B_B;
     if (layout >= 0) s.ndeck = 1, s.deck[0] = (ttb_sub_deck){0.2, 0.4, 0, {0}, (ttb_deck_layout)layout};
-    pr.g = 0;
+    pr.g = 0, pr.deck[1] = pr.deck[0]; /* both deck lines alike: antisymmetric */
     sub = make(&s);
     n = ttb_sub_ndof(sub);
     w = assemble(sub, &pr), r = calloc((size_t)n, sizeof *r);
@@ -308,9 +310,9 @@ static void test_mass(void) {
   /* the rails pinned at 0 and 24: half of each end element on the support */
   rail_held = 2 * pr.mu * 0.3 / 2;
   expect = 2 * (pr.mu * 24 - rail_held) + nsl * pr.m_s + 2 * (nsl - nspring) * pr.m_b;
-  for (k = 0; k < 3; k++)
-    expect += 2 * (pr.deck[k].mu * (s.deck[k].to - s.deck[k].from) -
-                   held_deck_mass(&s.deck[k], pr.deck[k].mu, 0.6, 0.3));
+  for (k = 0; k < 6; k++) /* each line its own mu */
+    expect += pr.deck[k].mu * (s.deck[k / 2].to - s.deck[k / 2].from) -
+              held_deck_mass(&s.deck[k / 2], pr.deck[k].mu, 0.6, 0.3);
   fprintf(stderr, "mass: %.10g kg, expected %.10g kg (relative %.2e); weight %.10g N (relative "
           "%.2e)\n", total, expect, total / expect - 1, weight, weight / (-pr.g * expect) - 1);
   CHECK_NEAR(total, expect, 1e-12 * expect);
@@ -391,8 +393,9 @@ static void test_pattern_damping(void) {
   free(w), free(K), free(C);
   /* Rayleigh alone, per component */
   pr.k_p = pr.k_b = pr.k_f = pr.k_w = pr.c_p = pr.c_b = pr.c_f = pr.c_w = 0;
-  for (k = 0; k < 3; k++) pr.deck[k].k_d = pr.deck[k].c_d = 0;
-  pr.deck[1].a = 0.7, pr.deck[1].b = 3e-4; /* the decks' own, unlike each other */
+  for (k = 0; k < 6; k++) pr.deck[k].k_d = pr.deck[k].c_d = 0;
+  pr.deck[1].a = 0.7, pr.deck[1].b = 3e-4; /* deck 1's left line unlike its right */
+  pr.deck[4].a = 0.1, pr.deck[5].b = 7e-4;
   w = assemble(sub, &pr);
   for (j = 0; j < n; j++) {
     double kmax = 0;
@@ -406,7 +409,7 @@ static void test_pattern_damping(void) {
       double a = 0, b = 0;
       CHECK(ci == cj || Kv == 0);
       if (ci == 1 || ci == 2) a = pr.a, b = pr.b;
-      else if (ci > 2) a = pr.deck[(ci - 3) / 2].a, b = pr.deck[(ci - 3) / 2].b;
+      else if (ci > 2) a = pr.deck[ci - 3].a, b = pr.deck[ci - 3].b; /* its line's own */
       worst = fmax(worst, fabs(Cv - (a * M + b * Kv)) / (fabs(a * M) + fabs(b * kmax) + 1e-300));
       if (ci == 0) CHECK(Cv == 0);
     }
@@ -418,7 +421,7 @@ static void test_pattern_damping(void) {
   pr = track_props();
   pr.EI = 0, pr.a = pr.b = 0;
   pr.c_p = tau * pr.k_p, pr.c_b = tau * pr.k_b, pr.c_f = tau * pr.k_f, pr.c_w = tau * pr.k_w;
-  for (k = 0; k < 3; k++) {
+  for (k = 0; k < 6; k++) {
     pr.deck[k].EI = 0, pr.deck[k].a = pr.deck[k].b = 0;
     pr.deck[k].c_d = tau * pr.deck[k].k_d;
   }
@@ -491,6 +494,10 @@ static void test_refused(void) {
   refused(&s, "substructure: deck 2 [20, 16] m: its ends do not increase");
   s = decked(TTB_SUB_TRACK2), s.kind = (ttb_sub_kind)7;
   refused(&s, "substructure: kind 7: give TTB_SUB_TRACK (1), TTB_SUB_BEAM (2) or TTB_SUB_TRACK2 (3)");
+  s = decked(TTB_SUB_TRACK2), s.ndeck = 5;
+  s.deck[3] = (ttb_sub_deck){22.5, 23.0, 0, {0}, TTB_DECK_BED};
+  s.deck[4] = (ttb_sub_deck){23.2, 23.8, 0, {0}, TTB_DECK_BED};
+  refused(&s, "substructure: 5 decks: give 0 to 4 on a 3D track");
   s = decked(TTB_SUB_TRACK2), s.rail_per_bay = 20000;
   refused(&s, "DOFs or more, beyond 2000000");
   s = decked(TTB_SUB_TRACK2);
@@ -504,10 +511,16 @@ static void test_refused(void) {
   pr = track_props(), pr.I_s = NAN;
   CHECK_INT(ttb_sub_check(sub, &pr, &err), TTB_EINVAL);
   CHECK_CONTAINS(err.msg, "substructure: I_s = nan kg m^2 must be positive and finite");
-  pr = track_props(), pr.deck[2].k_d = -3;
+  pr = track_props(), pr.deck[3].k_d = -3;
   CHECK_INT(ttb_sub_assemble(sub, &pr, w), -1);
   CHECK_INT(ttb_sub_check(sub, &pr, &err), TTB_EINVAL);
-  CHECK_CONTAINS(err.msg, "substructure: deck 3's k_d = -3 N/m must be finite and not negative");
+  CHECK_CONTAINS(err.msg, "substructure: deck 2 left's k_d = -3 N/m must be finite and not negative");
+  pr = track_props(), pr.deck[4].mu = 0;
+  CHECK(ttb_sub_assemble(sub, &pr, w) > 0);
+  CHECK_INT(ttb_sub_check(sub, &pr, &err), TTB_EINVAL);
+  CHECK_CONTAINS(err.msg, "substructure: deck 3 right's mu = 0 kg/m must be positive");
+  pr = track_props(), pr.deck[6].mu = NAN; /* a fourth bridge's: not there, not read */
+  CHECK_INT(ttb_sub_check(sub, &pr, &err), 0);
   free(w);
   ttb_sub_free(sub);
   /* a 2D track does not read I_s */
