@@ -91,6 +91,72 @@ function fe.track(opts)
   return track
 end
 
+-- fe.track3d(opts): a 3D track (kind "track2"): two rails, right (s = 1) at
+-- the lateral offset +b_r and left (s = -1) at -b_r, each its own line of
+-- Hermite elements as fe.track's rail, on sleepers rigid in roll (vertical
+-- w_s, mass sleeper.m, the whole sleeper's; roll phi_s, inertia sleeper.I;
+-- the sleeper's w at the lateral offset y is w_s + y phi_s). Rail s's pad
+-- (per rail seat) joins its node to w_s + s b_r phi_s; under each sleeper
+-- end s, at w_s + s b_b phi_s (b_b default b_r), that side's ballast spring,
+-- ballast mass, subgrade and shear springs as fe.track's (per sleeper end).
+-- A bridge has two deck lines, one under each rail, each with its own
+-- properties: the bridge's EI, mu, damping, k, c, or per side in
+-- right = { ... }, left = { ... } (e.g. left = { EI = .. }). Loaded alike on
+-- both rails it is two fe.track's, each with half the sleeper's mass.
+-- track:rail(s) (s = 1 right, -1 left) has :w(x), :slope(x), :velocity(x);
+-- track:deck(j, s) deck j's line under rail s. Lines: 0 right rail, 1 left
+-- rail, 2 + 2 (j - 1) deck j right, 3 + 2 (j - 1) deck j left. At most 4
+-- bridges.
+-- opts: fe.track's, and b_r, b_b, sleeper = { m, I }.
+function fe.track3d(opts)
+  local rail, pad = need(opts, "rail", "the track"), need(opts, "pad", "the track")
+  local sleeper, ballast = need(opts, "sleeper", "the track"), need(opts, "ballast", "the track")
+  local subgrade = opts.subgrade or {}
+  local ra, rb = fe.rayleigh(rail.damping)
+  local decks, deck_props = {}, {}
+  for j, br in ipairs(opts.bridges or {}) do
+    decks[j] = { from = br.from, to = br.to, inner = br.inner, layout = br.layout }
+    for i, side in ipairs { "right", "left" } do
+      local own = br[side] or {}
+      local function get(key)
+        if own[key] ~= nil then return own[key] end
+        return br[key]
+      end
+      local what = "bridge " .. j .. " (" .. side .. ")"
+      local a, b = fe.rayleigh(get("damping"))
+      local d = { EI = get("EI"), mu = get("mu"), a = a, b = b, k_d = get("k"), c_d = get("c") }
+      if d.EI == nil then fail("fe_track: " .. what .. " needs EI") end
+      if d.mu == nil then fail("fe_track: " .. what .. " needs mu") end
+      deck_props[2 * (j - 1) + i] = d
+    end
+  end
+  local s = substructure {
+    name = opts.name, kind = "track2", x_a = opts.from, x_b = opts.to, l_s = opts.l_s,
+    sleeper_offset = opts.sleeper_offset or opts.l_s / 2, rail_per_bay = opts.rail_per_bay,
+    ends = opts.ends, decks = decks, b_r = need(opts, "b_r", "the track"), b_b = opts.b_b,
+    props = { g = opts.g, EI = need(rail, "EI", "the rail"), mu = need(rail, "mu", "the rail"),
+              a = ra, b = rb, k_p = need(pad, "k", "the pad"), c_p = pad.c,
+              m_s = need(sleeper, "m", "the sleeper"), I_s = need(sleeper, "I", "the sleeper"),
+              k_b = need(ballast, "k", "the ballast"),
+              c_b = ballast.c, m_b = ballast.m, k_f = subgrade.k, c_f = subgrade.c,
+              k_w = ballast.k_w, c_w = ballast.c_w, deck = deck_props },
+  }
+  local track = { rails = { [1] = line(s, 0), [-1] = line(s, 1) }, decks = {} }
+  for j = 1, #decks do
+    track.decks[j] = { [1] = line(s, 2 + 2 * (j - 1)), [-1] = line(s, 3 + 2 * (j - 1)) }
+  end
+  local function side(sd)
+    if sd ~= 1 and sd ~= -1 then fail("fe_track: a side is 1 (right) or -1 (left)") end
+    return sd
+  end
+  function track:rail(sd) return self.rails[side(sd)] end
+  function track:deck(j, sd)
+    if not self.decks[j] then fail("fe_track: no deck " .. tostring(j)) end
+    return self.decks[j][side(sd)]
+  end
+  return track
+end
+
 -- opts: name, from, to, elements (per span), inner = { .. } (inner supports),
 --   EI, mu, damping = { f1, f2, zeta } or { a, b }, g.
 function fe.beam(opts)
