@@ -10,3 +10,10 @@ add_test(NAME substructure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(substructure_cli PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+add_executable(test_fe_track3d test_fe_track3d.c)
+target_link_libraries(test_fe_track3d PRIVATE ttb_app)
+target_include_directories(test_fe_track3d PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(test_fe_track3d PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME substructure_track3d COMMAND test_fe_track3d)
+set_tests_properties(substructure_track3d PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
