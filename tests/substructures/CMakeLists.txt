@@ -17,3 +17,5 @@ target_compile_definitions(test_fe_track3d PRIVATE TEST_DIR="${CMAKE_CURRENT_SOU
 add_test(NAME substructure_track3d COMMAND test_fe_track3d)
 set_tests_properties(substructure_track3d PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+add_test(NAME substructure_track3d_refused
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/refused3d.sh $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_BINARY_DIR}/refused3d)
