@@ -19,6 +19,14 @@
  * DOFs are numbered in the order of ttb_substructure.h: the rail's nodes
  * (w, theta), the sleepers, the ballast masses, each deck's nodes (w,
  * theta); a beam's nodes (w, theta). Held DOFs get -1.
+ *
+ * A TRACK2 (build_track2) has the same nodes on two rails (lines 0 right,
+ * 1 left, one a copy of the other's positions), a sleeper's (w_s, phi_s),
+ * two ballast masses a sleeper (right, left), and two deck lines a deck
+ * (2 + 2k right, 3 + 2k left, deck props 2k and 2k + 1); its pads and
+ * ballast springs are links with a lever on the sleeper's roll (+-b_r,
+ * +-b_b), both pads of a sleeper added before its ballast springs so that
+ * the (w_s, phi_s) entries of the two sides cancel exactly.
  */
 #include <math.h>
 #include <stdio.h>
