@@ -13,7 +13,10 @@
 -- 1.3e9 N/m (models/ttbi.lua) on e_s = (r_wky - s b theta_wkx) - u_s, the
 -- rail top u_s = w_s(x_k, t) + zeta_s(x_k) of rail s = +1 right, -1 left,
 -- at the contact points s b, b = 0.75 m; bilateral; the lateral motion
--- grounded by k_Hz per wheelset. zeta_R, zeta_L are inputs (the rails'
+-- grounded by k_Hz per wheelset. With CONTACT = 1 the unilateral Hertz law
+-- P = C_H delta^(3/2) instead (C_H = 9.1075e10 N/m^1.5, ttbi.unilateral_contact:
+-- the tangent k_H at the static wheel load), the wheel free to lift; the
+-- compressions delta<k>R, delta<k>L are then event outputs. zeta_R, zeta_L are inputs (the rails'
 -- vertical irregularities along the track, up positive; zero when not
 -- given).
 --
@@ -67,9 +70,11 @@ local contact = require "ttb.contact"
 local APPROACH = arg("APPROACH", 30, "track before the bridge [m]")
 local AFTER = arg("AFTER", 30, "track after the bridge [m]")
 local RAIL = arg("RAIL", 2, "rail elements per sleeper bay (0.3 m elements at 2)")
+local CONTACT = arg("CONTACT", 0, "0 Hertz linearised (k_H), 1 Hertz unilateral (C_H)")
 if math.type(RAIL) ~= "integer" or RAIL < 1 or RAIL > 64 then
   fail("argument RAIL: a whole number from 1 to 64")
 end
+if CONTACT ~= 0 and CONTACT ~= 1 then fail("argument CONTACT: 0 or 1") end
 local L, l_s = 50, 0.6
 local x_b = APPROACH + L + AFTER
 
@@ -101,7 +106,8 @@ local p = params {
   k_bz  = { 4.8e5,  "N/m",    "secondary lateral stiffness" },
   c_bz  = { 3.0e4,  "N s/m",  "secondary lateral damping" },
   k_Hz  = { 1.0e7,  "N/m",    "lateral wheelset grounding spring" },
-  k_H   = { 1.3e9,  "N/m",    "linearised Hertz contact stiffness per wheel" },
+  k_H   = { 1.3e9,  "N/m",    "linearised Hertz contact stiffness per wheel (CONTACT 0)" },
+  C_H   = { 9.1075e10, "N/m^1.5", "Hertz contact constant per wheel (CONTACT 1)" },
   v     = { 7.232,  "m/s",    "train speed (0.1 v_cr, v_cr = 72.32 m/s)" },
   -- track (Zhai, Wang & Lin 2004; per rail seat unless said)
   E_r   = { 2.059e11, "Pa",   "rail Young's modulus" },
@@ -144,10 +150,15 @@ local zeta = {
   [1] = input("zeta_R", "m", "vertical irregularity of the right rail (up positive) along the track"),
   [-1] = input("zeta_L", "m", "vertical irregularity of the left rail (up positive) along the track"),
 }
-local c = contact.hertz { rails = { [1] = track:rail(1), [-1] = track:rail(-1) }, k_H = p.k_H,
-                          k_Hz = p.k_Hz, b = p.b,
-                          zeta = { [1] = function(x) return zeta[1](x) end,
-                                   [-1] = function(x) return zeta[-1](x) end } }
+local rails = { [1] = track:rail(1), [-1] = track:rail(-1) }
+local profiles = { [1] = function(x) return zeta[1](x) end, [-1] = function(x) return zeta[-1](x) end }
+local c
+if CONTACT == 0 then
+  c = contact.hertz { rails = rails, k_H = p.k_H, k_Hz = p.k_Hz, b = p.b, zeta = profiles }
+else
+  c = contact.unilateral { rails = rails, C_H = p.C_H, k_Hz = p.k_Hz, b = p.b, zeta = profiles,
+                           Q0 = p.g * (p.m_c + 2 * p.m_b + 4 * p.m_w) / 8 }
+end
 local span = 2 * (p.l_b + p.l_w)
 local front = 10 + span + p.v * t
 local train = vehicle.new { front = front, g = p.g, contact = c, p = p }
@@ -162,6 +173,12 @@ output("rail_w1R", track:rail(1):w(train.x[1]), "m")
 for k = 1, 4 do
   output("P" .. k .. "R", train.contact_force[k][1], "N")
   output("P" .. k .. "L", train.contact_force[k][-1], "N")
+end
+if CONTACT == 1 then
+  for k = 1, 4 do
+    output("delta" .. k .. "R", train.compression[k][1], "m", { event = true })
+    output("delta" .. k .. "L", train.compression[k][-1], "m", { event = true })
+  end
 end
 output("x1", front, "m")
 report("f1_right", f1(p.I_bR), "Hz")
