@@ -19,3 +19,9 @@ set_tests_properties(substructure_track3d PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 add_test(NAME substructure_track3d_refused
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/refused3d.sh $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_BINARY_DIR}/refused3d)
+# The generator on a model with a substructure: its verification runs the
+# composed functions and the kernels (in the sanitizer run, instrumented).
+add_test(NAME substructure_generate
+  COMMAND $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_SOURCE_DIR}/fe_force.lua --out ${CMAKE_CURRENT_BINARY_DIR}/generate)
+set_tests_properties(substructure_generate PROPERTIES PASS_REGULAR_EXPRESSION "verified rhs, outputs"
+  ENVIRONMENT "TTB_LIB=${CMAKE_SOURCE_DIR}/models")
