@@ -86,7 +86,7 @@ echo
 echo "== growth (newmark, dt 1 ms, the first second of the crossing)"
 printf "%-8s %-10s %10s %10s %10s %10s %10s\n" "track" "rail elem" "gen [s]" "code [B]" \
   "gen MiB" "run [s]" "run MiB"
-for length in 100 200 500 1000 2000; do
+for length in 100 500 2000; do
   approach=$(echo "($length - 50.1) / 2" | bc -l | xargs printf "%.1f")
   for rail in 1 2 4; do
     g=$(generate --arg APPROACH="$approach" --arg AFTER="$approach" --arg RAIL=$rail)
