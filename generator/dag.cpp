@@ -1,6 +1,7 @@
 #include "dag.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "errors.h"
@@ -26,6 +27,51 @@ double to_double(const ex &e) {
   if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
     throw Error("the constant " + to_text(e) + " is not a real number");
   return ex_to<numeric>(v).to_double();
+}
+
+// A bound on the rounding a constant carries: its numbers are what a model
+// file wrote as doubles (each known to eps of itself), and the functions and
+// operations pass that on, |f'(x)| dx at first order:
+//   r(number) = eps |v|,  r(a + b) = r(a) + r(b),  r(a b) = |b| r(a) + |a| r(b),
+//   r(a^k) = |k a^(k-1)| r(a) (k a number),  r(sin x) = r(cos x) = r(x),
+//   r(f(x)) = |f(x)| (1 + r(x)) for the other functions (no cancellation there).
+// A constant within a few times its rounding of zero is zero: an integral that
+// vanishes analytically (a mode's integral over the whole line, sin(k pi))
+// but was computed from lengths that are not exactly each other's sums
+// becomes a 1e-17 coefficient otherwise, and code.
+double rounding_of(const ex &e) {
+  const double eps = 2.220446049250313e-16;
+  if (is_a<numeric>(e)) return eps * std::fabs(to_double(e));
+  if (is_a<constant>(e)) return eps * std::fabs(to_double(e));  // pi
+  if (is_a<add>(e)) {
+    double r = 0;
+    for (size_t i = 0; i < e.nops(); ++i) r += rounding_of(e.op(i));
+    return r;
+  }
+  if (is_a<mul>(e)) {
+    double r = 0;
+    for (size_t i = 0; i < e.nops(); ++i) {
+      double others = 1;
+      for (size_t j = 0; j < e.nops(); ++j)
+        if (j != i) others *= std::fabs(to_double(e.op(j)));
+      r += others * rounding_of(e.op(i));
+    }
+    return r;
+  }
+  if (is_a<power>(e) && is_a<numeric>(e.op(1))) {
+    double a = to_double(e.op(0)), k = to_double(e.op(1));
+    return std::fabs(k * std::pow(a, k - 1)) * rounding_of(e.op(0)) + eps * std::fabs(to_double(e));
+  }
+  if ((is_ex_the_function(e, sin) || is_ex_the_function(e, cos)) && e.nops() == 1)
+    return rounding_of(e.op(0)) + eps;
+  return std::fabs(to_double(e)) * (1 + eps) + eps;  // no claim of cancellation
+}
+
+// The value of a constant, zero when it is within its rounding of zero.
+double constant_value(const ex &e) {
+  double v = to_double(e);
+  if (v != 0 && std::fabs(v) <= 8 * rounding_of(e)) return 0;
+  return v;
 }
 
 Level leaf_level(Op op) {
@@ -148,7 +194,7 @@ int Dag::from(const ex &e) {
   if (it != memo_.end()) return it->second;
   int id;
   if (!has_symbol(e)) {
-    id = constant(to_double(e));
+    id = constant(constant_value(e));
   } else if (is_a<symbol>(e)) {
     auto s = symbols_.find(e);
     if (s == symbols_.end()) throw Error("internal: unbound symbol " + to_text(e));
@@ -222,9 +268,10 @@ int Dag::from_add(const ex &e) {
   ex sum = 0;  // constant terms, added exactly: in doubles the result would follow GiNaC's order
   for (size_t i = 0; i < e.nops(); ++i) {
     if (!has_symbol(e.op(i))) sum += e.op(i);
-    else terms.push_back(from(e.op(i)));
+    else if (int t = from(e.op(i)); !is_zero(t)) terms.push_back(t);
   }
-  if (!sum.is_zero()) terms.push_back(constant(to_double(sum)));
+  if (!sum.is_zero() && constant_value(sum) != 0) terms.push_back(constant(constant_value(sum)));
+  if (terms.empty()) return constant(0);
   sort_canonical(terms);
   return terms.size() == 1 ? terms[0] : group_by_level(Op::Add, terms);
 }
@@ -245,7 +292,8 @@ int Dag::from_mul(const ex &e) {
       num.push_back(from(f));
     }
   }
-  double coeff = to_double(constant_factors);
+  double coeff = constant_value(constant_factors);
+  if (coeff == 0) return constant(0);
   if (coeff < 0) {
     negative = true;
     coeff = -coeff;

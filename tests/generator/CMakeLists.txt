@@ -27,3 +27,10 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/input_at_constant)
 add_test(NAME bridges_input_at_constant
   COMMAND $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_SOURCE_DIR}/input_at_constant.lua
     --out ${CMAKE_CURRENT_BINARY_DIR}/input_at_constant)
+
+# A constant within its rounding of zero is zero (generator/dag.cpp): an
+# analytically vanishing integral drops out of the code and the pattern.
+add_test(NAME generator_structural_zero
+  COMMAND $<TARGET_FILE:ttb> info ${CMAKE_CURRENT_SOURCE_DIR}/structural_zero.lua)
+set_tests_properties(generator_structural_zero PROPERTIES PASS_REGULAR_EXPRESSION "nonzeros dF/dx 4,"
+  ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/zero_cache;TTB_LIB=${CMAKE_SOURCE_DIR}/models")
