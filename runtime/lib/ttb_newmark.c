@@ -65,6 +65,7 @@
 #define RHO_DIVERGE 0.9 /* ... and this one with a fresh Jacobian fails */
 #define MAX_ITER 10     /* iterations on one factorisation */
 #define ROUNDING (4.0 * DBL_EPSILON) /* a's own rounding, relative */
+#define AA_DEPTH 4      /* Anderson acceleration: differences kept */
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
@@ -79,6 +80,12 @@ typedef struct newmark {
   int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
   double *jv, *jval;        /* the system's Jacobian, J */
   double *a, *an, *da;      /* a_{n+1} iterated, a_n, the increment */
+  double *w;                /* the step's weights of an increment (increment_norm) */
+  int depth;                /* Anderson's history: at most AA_DEPTH differences */
+  int nhist, head;          /* differences held, the slot of the newest */
+  double *df, *dg;          /* AA_DEPTH x nq: differences of f and of a + f */
+  double *fprev, *gprev;    /* the last iterate's f and a + f */
+  double gram[AA_DEPTH][AA_DEPTH];
   double h_fact;            /* the step J was factorised for, 0 before the first */
   int refresh;              /* refactorise at the next step */
   long step;                /* steps begun */
@@ -150,7 +157,7 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
     m->colptr = malloc(sizeof(int) * ((size_t)nq + 1 + (size_t)njv + (size_t)nq + (size_t)nq));
     m->pos = malloc(sizeof(int) * ((size_t)njv + 1));
     m->jv = malloc(sizeof(double) * ((size_t)njv + (size_t)njv + (size_t)nq + 1));
-    m->a = malloc(sizeof(double) * 3 * ((size_t)nq + 1));
+    m->a = malloc(sizeof(double) * (2 * AA_DEPTH + 6) * ((size_t)nq + 1));
   }
   if (!m || !m->colptr || !m->pos || !m->jv || !m->a) {
     free_state(m);
@@ -161,6 +168,12 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
   m->jval = m->jv + njv;
   m->an = m->a + nq;
   m->da = m->an + nq;
+  m->w = m->da + nq;
+  m->fprev = m->w + nq;
+  m->gprev = m->fprev + nq;
+  m->df = m->gprev + nq;
+  m->dg = m->df + (size_t)AA_DEPTH * nq;
+  m->depth = AA_DEPTH;
   m->method = o->method->name;
   m->nq = nq;
   m->alpha = o->method == ttb_hht ? o->hht_alpha : 0.0;
@@ -190,21 +203,115 @@ static void nm_end(ttb_eval *e) {
   e->state = NULL;
 }
 
-/* RMS over q and v of the increment's effect [beta h^2 d, gamma h d], d_i
-   the part of |da_i| beyond a_i's rounding, weights 1 / (atol + rtol |x_i|). */
+/* The weights of increment_norm for the step from x: w_i = (beta h^2 /
+   (atol + rtol |q_i|))^2 + (gamma h / (atol + rtol |v_i|))^2. */
 TTB_STATE_LOOPS
-static double increment_norm(const newmark *m, double h, const double *x) {
+static void weights(newmark *m, double h, const double *x) {
   const int nq = m->nq;
   const double cq = m->beta * h * h, cv = m->gamma * h;
+  int i;
+  for (i = 0; i < nq; i++) {
+    double rq = cq / (m->atol + m->rtol * fabs(x[i]));
+    double rv = cv / (m->atol + m->rtol * fabs(x[nq + i]));
+    m->w[i] = rq * rq + rv * rv;
+  }
+}
+
+/* RMS over q and v of the increment's effect [beta h^2 d, gamma h d], d_i
+   the part of |da_i| beyond a_i's rounding, weighted by the step's w. */
+TTB_STATE_LOOPS
+static double increment_norm(const newmark *m) {
+  const int nq = m->nq;
   double s = 0.0;
   int i;
   for (i = 0; i < nq; i++) {
     double d = fabs(m->da[i]) - ROUNDING * fabs(m->a[i]);
-    double rq = d > 0.0 ? cq * d / (m->atol + m->rtol * fabs(x[i])) : 0.0;
-    double rv = d > 0.0 ? cv * d / (m->atol + m->rtol * fabs(x[nq + i])) : 0.0;
-    s += rq * rq + rv * rv;
+    d = d > 0.0 ? d : 0.0;
+    s += d * d * m->w[i];
   }
   return sqrt(s / (2.0 * nq));
+}
+
+/* <x, y> in the step's weights. */
+TTB_STATE_LOOPS
+static double wdot(const newmark *m, const double *x, const double *y) {
+  double s = 0.0;
+  int i;
+  for (i = 0; i < m->nq; i++) s += x[i] * y[i] * m->w[i];
+  return s;
+}
+
+/* Anderson's acceleration of the modified Newton iteration a := a + da
+   (Walker and Ni 2011): with f_k = da_k and g_k = a_k + f_k, the differences
+   dF_j, dG_j of the last ones, a_{k+1} = g_k - dG c, c minimising
+   |f_k - dF c| in the step's weights (normal equations, the oldest
+   differences dropped while they are nearly dependent). On a linear
+   problem GMRES preconditioned by the kept factorisation: the few
+   directions in which the Jacobian moved since (a moving contact) are
+   found in as many iterations instead of contracting by rho each. */
+static void anderson(newmark *m) {
+  const int nq = m->nq, depth = m->depth;
+  double *f = m->da;
+  int i, j, k;
+  if (depth <= 0) {
+    for (i = 0; i < nq; i++) m->a[i] += f[i];
+    return;
+  }
+  if (m->nhist >= 0) { /* not the step's first iterate: a new difference */
+    int s = m->head = (m->head + 1) % depth;
+    double *df = m->df + (size_t)s * nq, *dg = m->dg + (size_t)s * nq;
+    for (i = 0; i < nq; i++) {
+      double g = m->a[i] + f[i];
+      df[i] = f[i] - m->fprev[i];
+      dg[i] = g - m->gprev[i];
+    }
+    if (m->nhist < depth) m->nhist++;
+    for (k = 0; k < m->nhist; k++) {
+      int t = (s - k + depth) % depth;
+      m->gram[s][t] = m->gram[t][s] = wdot(m, df, m->df + (size_t)t * nq);
+    }
+  } else
+    m->nhist = 0;
+  for (i = 0; i < nq; i++) {
+    m->fprev[i] = f[i];
+    m->gprev[i] = m->a[i] + f[i];
+  }
+  while (m->nhist > 0) {
+    int n = m->nhist, ok = 1, slot[AA_DEPTH];
+    double g[AA_DEPTH][AA_DEPTH], c[AA_DEPTH];
+    for (k = 0; k < n; k++) slot[k] = (m->head - k + depth) % depth;
+    for (k = 0; k < n; k++) {
+      c[k] = wdot(m, m->df + (size_t)slot[k] * nq, f);
+      for (j = 0; j < n; j++) g[k][j] = m->gram[slot[k]][slot[j]];
+    }
+    for (k = 0; k < n && ok; k++) { /* Cholesky, newest first */
+      double d = g[k][k];
+      for (j = 0; j < k; j++) d -= g[k][j] * g[k][j];
+      if (!(d > 1e-10 * m->gram[slot[k]][slot[k]])) { ok = 0; break; }
+      g[k][k] = sqrt(d);
+      for (i = k + 1; i < n; i++) {
+        double e = g[i][k];
+        for (j = 0; j < k; j++) e -= g[i][j] * g[k][j];
+        g[i][k] = e / g[k][k];
+      }
+    }
+    if (!ok) { m->nhist--; continue; } /* drop the oldest */
+    for (k = 0; k < n; k++) {
+      for (j = 0; j < k; j++) c[k] -= g[k][j] * c[j];
+      c[k] /= g[k][k];
+    }
+    for (k = n - 1; k >= 0; k--) {
+      for (j = k + 1; j < n; j++) c[k] -= g[j][k] * c[j];
+      c[k] /= g[k][k];
+    }
+    for (i = 0; i < nq; i++) m->a[i] += f[i];
+    for (k = 0; k < n; k++) {
+      const double *dg = m->dg + (size_t)slot[k] * nq;
+      for (i = 0; i < nq; i++) m->a[i] -= c[k] * dg[i];
+    }
+    return;
+  }
+  for (i = 0; i < nq; i++) m->a[i] += f[i];
 }
 
 /* xnew = [q_{n+1}, v_{n+1}] of the iterate a. */
@@ -295,6 +402,8 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   (void)xerr, (void)work;
   if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
   memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */
+  weights(m, h, x);
+  m->nhist = -1;
   for (;;) {
     predict(m, h, x, xnew);
     if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
@@ -305,15 +414,16 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     for (i = 0; i < nq; i++)
       m->da[i] = -(m->a[i] - (1.0 + m->alpha) * knew[nq + i] + m->alpha * fn[i]);
     ttb_klu_solve(m->klu, m->da);
-    norm = increment_norm(m, h, xnew);
+    norm = increment_norm(m);
     if (iter > 0) rho = norm / old;
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
       if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
       need_setup = 1;
+      m->nhist = -1;
       continue; /* the same iterate, a new Jacobian */
     }
-    for (i = 0; i < nq; i++) m->a[i] += m->da[i];
+    anderson(m);
     old = norm;
   }
   if (rho > RHO_SLOW) m->refresh = 1;
