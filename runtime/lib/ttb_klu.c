@@ -6,7 +6,19 @@
  *
  * the test of the dense LU (ttb_dense.h) on the column's own scale. A failed
  * klu_refactor (the old pivot sequence) is redone by klu_factor before the
- * matrix counts as singular.
+ * matrix counts as singular. KLU keeps the row scales in pivot order
+ * (Rs_k the scale of row P_k): the test reads row i's as Rs[Pinv_i] (it read
+ * Rs[i] before, another row's scale).
+ *
+ * The solves run on a copy of L and U without their exact zeros (pack(),
+ * after each factorisation, when KLU's BTF found one block; klu_solve
+ * otherwise): a fixed pattern that is the union over a run's states (a
+ * moving wheel's rows against every rail DOF, ttb_subsys.c) leaves a third
+ * to a half of the factors' entries zero at any one state (models/fe_coach:
+ * 15 600 entries each in L and U, 8 800 of them nonzero), and the
+ * triangular solves, the Newmark steppers' inner loop, skip them. The
+ * arithmetic is KLU's, column by column; 1 / U_kk and 1 / Rs_k are
+ * multiplied in (rounding, not algorithm, differences).
  */
 #include "ttb_klu.h"
 
@@ -22,7 +34,74 @@ struct ttb_klu {
   klu_common common;
   klu_symbolic *sym;
   klu_numeric *num;
+  /* the factors' nonzeros, for the solve (packed: valid when packed_ok) */
+  int packed_ok, cap_l, cap_u;
+  int *lp, *li, *up, *ui, *p, *q, *xp, *xi; /* xp, xi: klu_extract's, before dropping */
+  double *lx, *ux, *rinv, *uinv, *x, *xx;
 };
+
+/* Grows *a to hold n elements of size sz. */
+static int grow(void *a, size_t n, size_t sz) {
+  void *b = realloc(*(void **)a, n * sz + sz);
+  if (!b) return -1;
+  *(void **)a = b;
+  return 0;
+}
+
+/* L and U of the last factorisation without their exact zeros, in
+   compressed columns (L strictly lower, U strictly upper, 1 / the pivots
+   apart), for ttb_klu_solve. A matrix of a fixed pattern has many: the
+   pattern is the union over all states (a moving contact's rows against
+   every DOF it may reach), its values at one state mostly zero there, and
+   so are their entries of L and U. Only for a single block (KLU's BTF
+   found the matrix irreducible); else klu_solve. */
+static void pack(ttb_klu *s) {
+  const int n = s->n, lnz = (int)s->num->lnz, unz = (int)s->num->unz;
+  int k, p, at;
+  s->packed_ok = 0;
+  if (s->sym->nblocks != 1) return;
+  if (!s->lp) {
+    if (grow(&s->lp, (size_t)n + 1, sizeof(int)) || grow(&s->up, (size_t)n + 1, sizeof(int)) ||
+        grow(&s->p, (size_t)n, sizeof(int)) || grow(&s->q, (size_t)n, sizeof(int)) ||
+        grow(&s->xp, (size_t)n + 1, sizeof(int)) || grow(&s->rinv, (size_t)n, sizeof(double)) ||
+        grow(&s->uinv, (size_t)n, sizeof(double)) || grow(&s->x, (size_t)n, sizeof(double)))
+      return;
+  }
+  if (lnz > s->cap_l || unz > s->cap_u) {
+    int c = lnz > unz ? lnz : unz;
+    if (grow(&s->li, (size_t)lnz, sizeof(int)) || grow(&s->lx, (size_t)lnz, sizeof(double)) ||
+        grow(&s->ui, (size_t)unz, sizeof(int)) || grow(&s->ux, (size_t)unz, sizeof(double)) ||
+        grow(&s->xi, (size_t)c, sizeof(int)) || grow(&s->xx, (size_t)c, sizeof(double)))
+      return;
+    s->cap_l = lnz, s->cap_u = unz;
+  }
+  /* L (unit diagonal included by klu_extract) into xp/xi/xx, then packed */
+  if (!klu_extract(s->num, s->sym, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL, NULL, NULL, s->p,
+                   s->q, s->rinv, NULL, &s->common))
+    return;
+  for (k = 0, at = 0; k < n; k++) {
+    s->lp[k] = at;
+    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
+      if (s->xi[p] != k && s->xx[p] != 0.0) s->li[at] = s->xi[p], s->lx[at++] = s->xx[p];
+  }
+  s->lp[n] = at;
+  if (!klu_extract(s->num, s->sym, NULL, NULL, NULL, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL,
+                   NULL, NULL, NULL, &s->common))
+    return;
+  for (k = 0, at = 0; k < n; k++) {
+    s->up[k] = at;
+    s->uinv[k] = 0.0;
+    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
+      if (s->xi[p] == k) s->uinv[k] = 1.0 / s->xx[p];
+      else if (s->xx[p] != 0.0) s->ui[at] = s->xi[p], s->ux[at++] = s->xx[p];
+  }
+  s->up[n] = at;
+  for (k = 0; k < n; k++) {
+    double r = s->num->Rs ? s->num->Rs[k] : 1.0;
+    s->rinv[k] = 1.0 / r; /* the scale of row P_k */
+  }
+  s->packed_ok = 1;
+}
 
 int ttb_klu_analyze(ttb_klu **k, int n, const int *colptr, const int *row) {
   ttb_klu *s = calloc(1, sizeof *s);
@@ -45,13 +124,14 @@ int ttb_klu_analyze(ttb_klu **k, int n, const int *colptr, const int *row) {
 /* The first pivot (in elimination order) that fails the test: its column of
    A, or -1. */
 static int failed_pivot(const ttb_klu *s, const double *a, double rtol) {
-  const double *u = s->num->Udiag, *rs = s->num->Rs;
+  const double *u = s->num->Udiag, *rs = s->num->Rs; /* rs in pivot order: row i's is rs[Pinv_i] */
+  const int *pinv = s->num->Pinv;
   int k, p;
   for (k = 0; k < s->n; k++) {
     int j = s->sym->Q[k];
     double big = 0.0;
     for (p = s->colptr[j]; p < s->colptr[j + 1]; p++) {
-      double v = fabs(a[p]) / (rs ? rs[s->row[p]] : 1.0);
+      double v = fabs(a[p]) / (rs ? rs[pinv[s->row[p]]] : 1.0);
       if (v > big) big = v;
     }
     if (!(fabs(u[k]) > rtol * big) || u[k] == 0.0) return j;
@@ -77,18 +157,47 @@ int ttb_klu_factor(ttb_klu *k, const double *a, double rtol, int *singular_col) 
   *singular_col = -1;
   if (k->num && klu_refactor((int *)k->colptr, (int *)k->row, (double *)a, k->sym, k->num,
                              &k->common) &&
-      k->common.status == KLU_OK && failed_pivot(k, a, rtol) < 0)
+      k->common.status == KLU_OK && failed_pivot(k, a, rtol) < 0) {
+    pack(k);
     return 0;
-  return factor_fresh(k, a, rtol, singular_col);
+  }
+  k->packed_ok = 0;
+  int rc = factor_fresh(k, a, rtol, singular_col);
+  if (!rc) pack(k);
+  return rc;
+}
+
+/* b := Q U^-1 L^-1 P R^-1 b on the packed factors. */
+static void solve_packed(const ttb_klu *s, double *b) {
+  const int n = s->n;
+  const int *lp = s->lp, *li = s->li, *up = s->up, *ui = s->ui;
+  const double *lx = s->lx, *ux = s->ux;
+  double *x = s->x;
+  int k, p;
+  for (k = 0; k < n; k++) x[k] = b[s->p[k]] * s->rinv[k];
+  for (k = 0; k < n; k++) {
+    double xk = x[k];
+    if (xk != 0.0)
+      for (p = lp[k]; p < lp[k + 1]; p++) x[li[p]] -= lx[p] * xk;
+  }
+  for (k = n - 1; k >= 0; k--) {
+    double xk = x[k] *= s->uinv[k];
+    if (xk != 0.0)
+      for (p = up[k]; p < up[k + 1]; p++) x[ui[p]] -= ux[p] * xk;
+  }
+  for (k = 0; k < n; k++) b[s->q[k]] = x[k];
 }
 
 void ttb_klu_solve(ttb_klu *k, double *b) {
-  klu_solve(k->sym, k->num, k->n, 1, b, &k->common);
+  if (k->packed_ok) solve_packed(k, b);
+  else klu_solve(k->sym, k->num, k->n, 1, b, &k->common);
 }
 
 void ttb_klu_free(ttb_klu *k) {
   if (!k) return;
   if (k->num) klu_free_numeric(&k->num, &k->common);
   klu_free_symbolic(&k->sym, &k->common);
+  free(k->lp), free(k->li), free(k->up), free(k->ui), free(k->p), free(k->q), free(k->xp);
+  free(k->xi), free(k->lx), free(k->ux), free(k->rinv), free(k->uinv), free(k->x), free(k->xx);
   free(k);
 }

@@ -7,7 +7,8 @@
  * pivots afresh (klu_factor) only when a pivot of that sequence fails the
  * test below. A pivot U_kk fails when |U_kk| <= rtol max_i |A_ij| / R_i,
  * j = Q_k: column j of A then depends on the columns eliminated before it,
- * and A is singular there (KLU's own test is for exact zeros only). Used by
+ * and A is singular there (KLU's own test is for exact zeros only). The
+ * solve skips the factors' exact zeros (ttb_klu.c). Used by
  * the Newmark steppers (ttb_newmark.c) and the static solver (ttb_static.c).
  */
 #ifndef TTB_KLU_H

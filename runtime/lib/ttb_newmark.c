@@ -31,9 +31,19 @@
  * the step size changes (the last step, shorter), when the iteration
  * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
  * step, or at the next step when the step still converged) or fails. The
+ * iteration on a kept factorisation is accelerated by Anderson's mixing
+ * (depth AA_DEPTH = 4, the history cleared at each step and factorisation;
+ * anderson() below): a moving contact (a wheel on the rail's elements, its
+ * Hertz stiffness above the rail's own) changes the Jacobian in a few
+ * directions from step to step, and plain modified Newton then contracts
+ * by rho ~ 0.25 per iteration for 5 to 9 iterations, where the accelerated
+ * one (GMRES on the linearised step, preconditioned by the old factors)
+ * needs 3 to 5 (models/fe_coach.lua: 33 000 rhs calls and 1 800
+ * factorisations at the defaults before, 23 500 and 1 250 after). The
  * iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.| the RMS norm
  * of the increment's effect on the state, [beta h^2 da, gamma h da], with
- * weights 1 / (atol + rtol |x_i|), da_i counting only beyond a_i's own
+ * the step's weights 1 / (atol + rtol |x_i|) (x_n's, computed once a
+ * step), da_i counting only beyond a_i's own
  * rounding, 4 eps |a_i| (an increment below it cannot move a). The rhs's
  * rounding sets a floor too: a stiff spring's force k q rounds to
  * k eps |q|, and v_{n+1} to gamma h k eps |q|, which tolerances below it
@@ -82,7 +92,7 @@ typedef struct newmark {
   double *a, *an, *da;      /* a_{n+1} iterated, a_n, the increment */
   double *w;                /* the step's weights of an increment (increment_norm) */
   int depth;                /* Anderson's history: at most AA_DEPTH differences */
-  int nhist, head;          /* differences held, the slot of the newest */
+  int nhist, head, prev;    /* differences held, the slot of the newest, fprev/gprev set */
   double *df, *dg;          /* AA_DEPTH x nq: differences of f and of a + f */
   double *fprev, *gprev;    /* the last iterate's f and a + f */
   double gram[AA_DEPTH][AA_DEPTH];
@@ -257,7 +267,7 @@ static void anderson(newmark *m) {
     for (i = 0; i < nq; i++) m->a[i] += f[i];
     return;
   }
-  if (m->nhist >= 0) { /* not the step's first iterate: a new difference */
+  if (m->prev) { /* not the step's first iterate: a new difference */
     int s = m->head = (m->head + 1) % depth;
     double *df = m->df + (size_t)s * nq, *dg = m->dg + (size_t)s * nq;
     for (i = 0; i < nq; i++) {
@@ -270,8 +280,8 @@ static void anderson(newmark *m) {
       int t = (s - k + depth) % depth;
       m->gram[s][t] = m->gram[t][s] = wdot(m, df, m->df + (size_t)t * nq);
     }
-  } else
-    m->nhist = 0;
+  }
+  m->prev = 1;
   for (i = 0; i < nq; i++) {
     m->fprev[i] = f[i];
     m->gprev[i] = m->a[i] + f[i];
@@ -350,6 +360,7 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
       if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
   }
   e->nsetup++;
+  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
   m->h_fact = h;
   m->refresh = 0;
   if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
@@ -403,7 +414,7 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
   memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */
   weights(m, h, x);
-  m->nhist = -1;
+  m->nhist = m->prev = 0;
   for (;;) {
     predict(m, h, x, xnew);
     if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
@@ -420,7 +431,7 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
       if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
       need_setup = 1;
-      m->nhist = -1;
+      m->nhist = m->prev = 0;
       continue; /* the same iterate, a new Jacobian */
     }
     anderson(m);
