@@ -75,6 +75,7 @@
 #define RHO_DIVERGE 0.9 /* ... and this one with a fresh Jacobian fails */
 #define MAX_ITER 10     /* iterations on one factorisation */
 #define ROUNDING (4.0 * DBL_EPSILON) /* a's own rounding, relative */
+#define AGE_PROBE 4     /* early refactorisations before an older factorisation is tried */
 #define AA_DEPTH 4      /* Anderson acceleration: differences kept */
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
@@ -98,6 +99,8 @@ typedef struct newmark {
   double gram[AA_DEPTH][AA_DEPTH];
   double h_fact;            /* the step J was factorised for, 0 before the first */
   int refresh;              /* refactorise at the next step */
+  int age, age_limit, early; /* steps on this factorisation; the age at which the last one
+                               contracted too slowly (0: none), refactorisations since */
   long step;                /* steps begun */
 } newmark;
 
@@ -242,13 +245,42 @@ static double increment_norm(const newmark *m) {
   return sqrt(s / (2.0 * nq));
 }
 
-/* <x, y> in the step's weights. */
+/* out_k = <x, y_k> in the step's weights, k < AA_DEPTH, in one pass (y_k
+   beyond those wanted may repeat one: their sums are not used). */
 TTB_STATE_LOOPS
-static double wdot(const newmark *m, const double *x, const double *y) {
-  double s = 0.0;
+static void wdots(const newmark *m, const double *x, const double *const *y, double *out) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  const double *y0 = y[0], *y1 = y[1], *y2 = y[2], *y3 = y[3];
   int i;
-  for (i = 0; i < m->nq; i++) s += x[i] * y[i] * m->w[i];
-  return s;
+  for (i = 0; i < m->nq; i++) {
+    double wx = m->w[i] * x[i];
+    s0 += wx * y0[i], s1 += wx * y1[i], s2 += wx * y2[i], s3 += wx * y3[i];
+  }
+  out[0] = s0, out[1] = s1, out[2] = s2, out[3] = s3;
+}
+
+/* The new differences df = f - fprev, dg = a + f - gprev, and fprev = f,
+   gprev = a + f. */
+TTB_STATE_LOOPS
+static void new_difference(newmark *m, double *df, double *dg) {
+  int i;
+  for (i = 0; i < m->nq; i++) {
+    double f = m->da[i], g = m->a[i] + f;
+    df[i] = f - m->fprev[i];
+    dg[i] = g - m->gprev[i];
+    m->fprev[i] = f;
+    m->gprev[i] = g;
+  }
+}
+
+/* a := a + f - sum_k c_k dG_k (c_k = 0 beyond those wanted). */
+TTB_STATE_LOOPS
+static void mix(newmark *m, const double *const *dg, const double *c) {
+  const double *g0 = dg[0], *g1 = dg[1], *g2 = dg[2], *g3 = dg[3], *f = m->da;
+  const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+  int i;
+  for (i = 0; i < m->nq; i++)
+    m->a[i] += f[i] - (c0 * g0[i] + c1 * g1[i] + c2 * g2[i] + c3 * g3[i]);
 }
 
 /* Anderson's acceleration of the modified Newton iteration a := a + da
@@ -261,43 +293,41 @@ static double wdot(const newmark *m, const double *x, const double *y) {
    found in as many iterations instead of contracting by rho each. */
 static void anderson(newmark *m) {
   const int nq = m->nq, depth = m->depth;
-  double *f = m->da;
-  int i, j, k;
-  if (depth <= 0) {
-    for (i = 0; i < nq; i++) m->a[i] += f[i];
+  const double *df[AA_DEPTH], *dg[AA_DEPTH];
+  double dots[AA_DEPTH], c[AA_DEPTH];
+  int i, j, k, n, slot[AA_DEPTH];
+  if (depth <= 0 || !m->prev) { /* the step's (or factorisation's) first iterate */
+    for (i = 0; i < nq; i++) {
+      m->fprev[i] = m->da[i];
+      m->a[i] = m->gprev[i] = m->a[i] + m->da[i];
+    }
+    m->prev = 1;
     return;
   }
-  if (m->prev) { /* not the step's first iterate: a new difference */
-    int s = m->head = (m->head + 1) % depth;
-    double *df = m->df + (size_t)s * nq, *dg = m->dg + (size_t)s * nq;
-    for (i = 0; i < nq; i++) {
-      double g = m->a[i] + f[i];
-      df[i] = f[i] - m->fprev[i];
-      dg[i] = g - m->gprev[i];
-    }
-    if (m->nhist < depth) m->nhist++;
-    for (k = 0; k < m->nhist; k++) {
-      int t = (s - k + depth) % depth;
-      m->gram[s][t] = m->gram[t][s] = wdot(m, df, m->df + (size_t)t * nq);
-    }
+  m->head = (m->head + 1) % depth;
+  if (m->nhist < depth) m->nhist++;
+  n = m->nhist;
+  for (k = 0; k < AA_DEPTH; k++) { /* newest first; the unused repeat the newest */
+    slot[k] = (m->head - (k < n ? k : 0) + depth) % depth;
+    df[k] = m->df + (size_t)slot[k] * nq;
+    dg[k] = m->dg + (size_t)slot[k] * nq;
   }
-  m->prev = 1;
-  for (i = 0; i < nq; i++) {
-    m->fprev[i] = f[i];
-    m->gprev[i] = m->a[i] + f[i];
-  }
-  while (m->nhist > 0) {
-    int n = m->nhist, ok = 1, slot[AA_DEPTH];
-    double g[AA_DEPTH][AA_DEPTH], c[AA_DEPTH];
-    for (k = 0; k < n; k++) slot[k] = (m->head - k + depth) % depth;
-    for (k = 0; k < n; k++) {
-      c[k] = wdot(m, m->df + (size_t)slot[k] * nq, f);
+  new_difference(m, (double *)df[0], (double *)dg[0]);
+  wdots(m, df[0], df, dots);
+  for (k = 0; k < n; k++) m->gram[slot[0]][slot[k]] = m->gram[slot[k]][slot[0]] = dots[k];
+  wdots(m, m->da, df, dots);
+  while (n > 0) { /* least squares by Cholesky of the Gram matrix, dropping the oldest */
+    double g[AA_DEPTH][AA_DEPTH];
+    int ok = 1;
+    for (k = 0; k < n; k++)
       for (j = 0; j < n; j++) g[k][j] = m->gram[slot[k]][slot[j]];
-    }
-    for (k = 0; k < n && ok; k++) { /* Cholesky, newest first */
+    for (k = 0; k < n && ok; k++) {
       double d = g[k][k];
       for (j = 0; j < k; j++) d -= g[k][j] * g[k][j];
-      if (!(d > 1e-10 * m->gram[slot[k]][slot[k]])) { ok = 0; break; }
+      if (!(d > 1e-10 * g[k][k])) {
+        ok = 0;
+        break;
+      }
       g[k][k] = sqrt(d);
       for (i = k + 1; i < n; i++) {
         double e = g[i][k];
@@ -305,8 +335,12 @@ static void anderson(newmark *m) {
         g[i][k] = e / g[k][k];
       }
     }
-    if (!ok) { m->nhist--; continue; } /* drop the oldest */
+    if (!ok) {
+      m->nhist = --n;
+      continue;
+    }
     for (k = 0; k < n; k++) {
+      c[k] = dots[k];
       for (j = 0; j < k; j++) c[k] -= g[k][j] * c[j];
       c[k] /= g[k][k];
     }
@@ -314,14 +348,10 @@ static void anderson(newmark *m) {
       for (j = k + 1; j < n; j++) c[k] -= g[j][k] * c[j];
       c[k] /= g[k][k];
     }
-    for (i = 0; i < nq; i++) m->a[i] += f[i];
-    for (k = 0; k < n; k++) {
-      const double *dg = m->dg + (size_t)slot[k] * nq;
-      for (i = 0; i < nq; i++) m->a[i] -= c[k] * dg[i];
-    }
-    return;
+    break;
   }
-  for (i = 0; i < nq; i++) m->a[i] += f[i];
+  for (k = n; k < AA_DEPTH; k++) c[k] = 0.0;
+  mix(m, dg, c);
 }
 
 /* xnew = [q_{n+1}, v_{n+1}] of the iterate a. */
@@ -363,6 +393,7 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
   m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
   m->h_fact = h;
   m->refresh = 0;
+  m->age = 0;
   if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
     return ttb_fail(m->err, rc,
                     "%s: %s: the Newton matrix I - (1 + alpha)(beta h^2 da/dq + gamma h da/dq') "
@@ -408,16 +439,23 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   const int nq = m->nq;
   const double *fn = k1 + nq;
   double norm = 0.0, old = 0.0, rho = 0.0;
-  int i, rc, iter = 0, fresh = 0;
+  int i, rc, iter = 0, fresh = 0, have_rhs = 0;
   int need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  if (!need_setup && m->age_limit > 0 && m->age >= m->age_limit) {
+    need_setup = 1; /* this old a factorisation was too slow the last time */
+    if (++m->early >= AGE_PROBE) m->age_limit++, m->early = 0; /* try an older one now and then */
+  }
   (void)xerr, (void)work;
   if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
   memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */
   weights(m, h, x);
   m->nhist = m->prev = 0;
   for (;;) {
-    predict(m, h, x, xnew);
-    if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+    if (!have_rhs) {
+      predict(m, h, x, xnew);
+      if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+    }
+    have_rhs = 0;
     if (need_setup) {
       if ((rc = setup(m, e, t + h, h, xnew))) return rc;
       need_setup = 0, fresh = 1, iter = 0, rho = 0.0;
@@ -430,14 +468,15 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
       if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
-      need_setup = 1;
-      m->nhist = m->prev = 0;
-      continue; /* the same iterate, a new Jacobian */
+      if (m->age > 0) m->age_limit = m->age, m->early = 0;
+      need_setup = have_rhs = 1;
+      continue; /* the same iterate (its rhs kept), a new Jacobian */
     }
     anderson(m);
     old = norm;
   }
   if (rho > RHO_SLOW) m->refresh = 1;
+  m->age++;
   norm = error_estimate(m, h, x, xnew);
   if (norm > e->err_est_max) e->err_est_max = norm;
   memcpy(m->an, m->a, sizeof(double) * (size_t)nq);
