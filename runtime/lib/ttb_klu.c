@@ -18,13 +18,18 @@
  * 15 600 entries each in L and U, 8 800 of them nonzero), and the
  * triangular solves, the Newmark steppers' inner loop, skip them. The
  * arithmetic is KLU's, column by column; 1 / U_kk and 1 / Rs_k are
- * multiplied in (rounding, not algorithm, differences).
+ * multiplied in (rounding, not algorithm, differences). The copy reads
+ * KLU's own storage of the factors (klu_numeric's LUbx, Lip, Llen: each
+ * column's row indices, then its values, klu_internal.h's GET_POINTER),
+ * checked once, at the first factorisation, against klu_extract's copy;
+ * klu_extract packs them if the two ever differ (another KLU's layout).
  */
 #include "ttb_klu.h"
 
 #include <klu.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "ttb_status.h"
 
@@ -35,7 +40,7 @@ struct ttb_klu {
   klu_symbolic *sym;
   klu_numeric *num;
   /* the factors' nonzeros, for the solve (packed: valid when packed_ok) */
-  int packed_ok, cap_l, cap_u;
+  int packed_ok, cap_l, cap_u, direct; /* direct: 1 read KLU's storage, -1 klu_extract, 0 unknown */
   int *lp, *li, *up, *ui, *p, *q, *xp, *xi; /* xp, xi: klu_extract's, before dropping */
   double *lx, *ux, *rinv, *uinv, *x, *xx;
 };
@@ -48,6 +53,62 @@ static int grow(void *a, size_t n, size_t sz) {
   return 0;
 }
 
+/* Packs from klu_extract's copy (L with its unit diagonal, U with its
+   diagonal): -1 when it fails. */
+static int pack_extract(ttb_klu *s) {
+  const int n = s->n;
+  int k, p, at;
+  /* L (unit diagonal included by klu_extract) into xp/xi/xx, then packed */
+  if (!klu_extract(s->num, s->sym, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL, NULL, NULL, s->p,
+                   s->q, s->rinv, NULL, &s->common))
+    return -1;
+  for (k = 0, at = 0; k < n; k++) {
+    s->lp[k] = at;
+    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
+      if (s->xi[p] != k && s->xx[p] != 0.0) s->li[at] = s->xi[p], s->lx[at++] = s->xx[p];
+  }
+  s->lp[n] = at;
+  if (!klu_extract(s->num, s->sym, NULL, NULL, NULL, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL,
+                   NULL, NULL, NULL, &s->common))
+    return -1;
+  for (k = 0, at = 0; k < n; k++) {
+    s->up[k] = at;
+    s->uinv[k] = 0.0;
+    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
+      if (s->xi[p] == k) s->uinv[k] = 1.0 / s->xx[p];
+      else if (s->xx[p] != 0.0) s->ui[at] = s->xi[p], s->ux[at++] = s->xx[p];
+  }
+  s->up[n] = at;
+  return 0;
+}
+
+/* Packs from KLU's own storage of a single block (klu_internal.h's
+   GET_POINTER: column k's Llen_k row indices, then its values, from
+   LUbx[0] + Lip_k in doubles; the same for U; U's diagonal apart). */
+static void pack_direct(const ttb_klu *s, int *lp, int *li, double *lx, int *up, int *ui,
+                        double *ux, double *uinv) {
+  const klu_numeric *num = s->num;
+  const double *lu = num->LUbx[0], *ud = num->Udiag;
+  int k, p, at;
+  for (k = 0, at = 0; k < s->n; k++) {
+    const int len = num->Llen[k], *ri = (const int *)(lu + num->Lip[k]);
+    const double *v = lu + num->Lip[k] + (len * sizeof(int) + sizeof(double) - 1) / sizeof(double);
+    lp[k] = at;
+    for (p = 0; p < len; p++) /* branch-free: the zeros are overwritten */
+      li[at] = ri[p], lx[at] = v[p], at += v[p] != 0.0;
+  }
+  lp[s->n] = at;
+  for (k = 0, at = 0; k < s->n; k++) {
+    const int len = num->Ulen[k], *ri = (const int *)(lu + num->Uip[k]);
+    const double *v = lu + num->Uip[k] + (len * sizeof(int) + sizeof(double) - 1) / sizeof(double);
+    up[k] = at;
+    uinv[k] = 1.0 / ud[k];
+    for (p = 0; p < len; p++)
+      ui[at] = ri[p], ux[at] = v[p], at += v[p] != 0.0;
+  }
+  up[s->n] = at;
+}
+
 /* L and U of the last factorisation without their exact zeros, in
    compressed columns (L strictly lower, U strictly upper, 1 / the pivots
    apart), for ttb_klu_solve. A matrix of a fixed pattern has many: the
@@ -57,9 +118,10 @@ static int grow(void *a, size_t n, size_t sz) {
    found the matrix irreducible); else klu_solve. */
 static void pack(ttb_klu *s) {
   const int n = s->n, lnz = (int)s->num->lnz, unz = (int)s->num->unz;
-  int k, p, at;
+  int k;
   s->packed_ok = 0;
-  if (s->sym->nblocks != 1) return;
+  if (s->sym->nblocks != 1 || n < 2 || !s->num->LUbx || !s->num->LUbx[0])
+    return; /* (a 1 x 1 block is a singleton: only its Udiag is stored) */
   if (!s->lp) {
     if (grow(&s->lp, (size_t)n + 1, sizeof(int)) || grow(&s->up, (size_t)n + 1, sizeof(int)) ||
         grow(&s->p, (size_t)n, sizeof(int)) || grow(&s->q, (size_t)n, sizeof(int)) ||
@@ -75,30 +137,34 @@ static void pack(ttb_klu *s) {
       return;
     s->cap_l = lnz, s->cap_u = unz;
   }
-  /* L (unit diagonal included by klu_extract) into xp/xi/xx, then packed */
-  if (!klu_extract(s->num, s->sym, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL, NULL, NULL, s->p,
-                   s->q, s->rinv, NULL, &s->common))
+  if (s->direct == 1) {
+    pack_direct(s, s->lp, s->li, s->lx, s->up, s->ui, s->ux, s->uinv);
+    memcpy(s->p, s->num->Pnum, sizeof(int) * (size_t)n);
+    memcpy(s->q, s->sym->Q, sizeof(int) * (size_t)n);
+  } else if (pack_extract(s))
     return;
-  for (k = 0, at = 0; k < n; k++) {
-    s->lp[k] = at;
-    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
-      if (s->xi[p] != k && s->xx[p] != 0.0) s->li[at] = s->xi[p], s->lx[at++] = s->xx[p];
-  }
-  s->lp[n] = at;
-  if (!klu_extract(s->num, s->sym, NULL, NULL, NULL, s->xp, s->xi, s->xx, NULL, NULL, NULL, NULL,
-                   NULL, NULL, NULL, &s->common))
-    return;
-  for (k = 0, at = 0; k < n; k++) {
-    s->up[k] = at;
-    s->uinv[k] = 0.0;
-    for (p = s->xp[k]; p < s->xp[k + 1]; p++)
-      if (s->xi[p] == k) s->uinv[k] = 1.0 / s->xx[p];
-      else if (s->xx[p] != 0.0) s->ui[at] = s->xi[p], s->ux[at++] = s->xx[p];
-  }
-  s->up[n] = at;
-  for (k = 0; k < n; k++) {
-    double r = s->num->Rs ? s->num->Rs[k] : 1.0;
-    s->rinv[k] = 1.0 / r; /* the scale of row P_k */
+  for (k = 0; k < n; k++) s->rinv[k] = s->num->Rs ? 1.0 / s->num->Rs[k] : 1.0; /* row P_k's */
+  if (!s->direct) { /* the first time: the direct reading checked against klu_extract */
+    int *i2 = malloc(sizeof(int) * ((size_t)2 * n + 2 + (size_t)lnz + (size_t)unz));
+    double *x2 = malloc(sizeof(double) * ((size_t)n + (size_t)lnz + (size_t)unz));
+    s->direct = -1;
+    if (i2 && x2) {
+      int *lp = i2, *up = lp + n + 1, *li = up + n + 1, *ui = li + lnz;
+      double *uinv = x2, *lx = uinv + n, *ux = lx + lnz;
+      pack_direct(s, lp, li, lx, up, ui, ux, uinv);
+      if (!memcmp(lp, s->lp, sizeof(int) * (size_t)(n + 1)) &&
+          !memcmp(up, s->up, sizeof(int) * (size_t)(n + 1)) &&
+          !memcmp(li, s->li, sizeof(int) * (size_t)s->lp[n]) &&
+          !memcmp(ui, s->ui, sizeof(int) * (size_t)s->up[n]) &&
+          !memcmp(lx, s->lx, sizeof(double) * (size_t)s->lp[n]) &&
+          !memcmp(ux, s->ux, sizeof(double) * (size_t)s->up[n]) &&
+          !memcmp(uinv, s->uinv, sizeof(double) * (size_t)n) &&
+          !memcmp(s->p, s->num->Pnum, sizeof(int) * (size_t)n) &&
+          !memcmp(s->q, s->sym->Q, sizeof(int) * (size_t)n))
+        s->direct = 1;
+    }
+    free(i2);
+    free(x2);
   }
   s->packed_ok = 1;
 }

@@ -30,20 +30,27 @@
  * from step to step (modified Newton) and redone, with a new Jacobian, when
  * the step size changes (the last step, shorter), when the iteration
  * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
- * step, or at the next step when the step still converged) or fails. The
- * iteration on a kept factorisation is accelerated by Anderson's mixing
- * (depth AA_DEPTH = 4, the history cleared at each step and factorisation;
- * anderson() below): a moving contact (a wheel on the rail's elements, its
- * Hertz stiffness above the rail's own) changes the Jacobian in a few
- * directions from step to step, and plain modified Newton then contracts
- * by rho ~ 0.25 per iteration for 5 to 9 iterations, where the accelerated
- * one (GMRES on the linearised step, preconditioned by the old factors)
- * needs 3 to 5 (models/fe_coach.lua: 33 000 rhs calls and 1 800
- * factorisations at the defaults before, 23 500 and 1 250 after). The
- * iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.| the RMS norm
- * of the increment's effect on the state, [beta h^2 da, gamma h da], with
- * the step's weights 1 / (atol + rtol |x_i|) (x_n's, computed once a
- * step), da_i counting only beyond a_i's own
+ * step, or at the next step when the step still converged) or fails, and
+ * at the start of a step when the factorisation is as old (in steps) as the
+ * last one that contracted too slowly (age_limit; every AGE_PROBE = 4th
+ * such renewal raises the limit by a step, to try an older one again): the
+ * in-step renewal would waste the iterations done before it (for
+ * models/fe_coach.lua 14 % of the rhs calls). An in-step renewal keeps the
+ * iterate and its rhs.
+ *
+ * The iteration on a kept factorisation is accelerated by Anderson's
+ * mixing (depth AA_DEPTH = 4, the history cleared at each step and
+ * factorisation; anderson() below): a moving contact (a wheel on the rail's
+ * elements, its Hertz stiffness above the rail's own) changes the Jacobian
+ * in a few directions from step to step, and plain modified Newton then
+ * contracts by rho ~ 0.25 per iteration for 5 to 9 iterations, where the
+ * accelerated one (GMRES on the linearised step, preconditioned by the old
+ * factors) needs 3 to 5 (models/fe_coach.lua at the defaults: 33 300 rhs
+ * calls and 1 820 factorisations before both changes, 20 100 and 1 280
+ * after). The iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.|
+ * the RMS norm of the increment's effect on the state, [beta h^2 da,
+ * gamma h da], with the step's weights 1 / (atol + rtol |x_i|) (x_n's,
+ * computed once a step), da_i counting only beyond a_i's own
  * rounding, 4 eps |a_i| (an increment below it cannot move a). The rhs's
  * rounding sets a floor too: a stiff spring's force k q rounds to
  * k eps |q|, and v_{n+1} to gamma h k eps |q|, which tolerances below it

@@ -22,6 +22,15 @@ add_test(NAME irregularity_profiles COMMAND test_irregularity)
 add_test(NAME bridges_fe_beam COMMAND test_fe_beam)
 add_test(NAME bridges_band COMMAND test_band)
 
+# The sparse LU of the Newmark steppers and the static solver (ttb_klu.h,
+# internal to the runtime): solves on a moving contact's pattern, the
+# singular test.
+add_executable(test_klu test_klu.c)
+set_target_properties(test_klu PROPERTIES C_EXTENSIONS OFF)
+target_link_libraries(test_klu PRIVATE libttb)
+target_include_directories(test_klu PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib)
+add_test(NAME runtime_klu COMMAND test_klu)
+
 # Stands in for ttbgen in the registry and command-line tests.
 configure_file(fake_ttbgen.sh.in "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh" @ONLY)
 file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"
