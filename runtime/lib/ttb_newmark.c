@@ -38,9 +38,10 @@
  * models/fe_coach.lua 14 % of the rhs calls). An in-step renewal keeps the
  * iterate and its rhs.
  *
- * The iteration on a kept factorisation is accelerated by Anderson's
- * mixing (depth AA_DEPTH = 4, the history cleared at each step and
- * factorisation; anderson() below): a moving contact (a wheel on the rail's
+ * The iteration on a kept factorisation (one of an earlier step) is
+ * accelerated by Anderson's mixing (depth AA_DEPTH = 4, the history cleared
+ * at each step and factorisation; anderson() below; on a fresh one it is
+ * modified Newton's own, as is the failure test below): a moving contact (a wheel on the rail's
  * elements, its Hertz stiffness above the rail's own) changes the Jacobian
  * in a few directions from step to step, and plain modified Newton then
  * contracts by rho ~ 0.25 per iteration for 5 to 9 iterations, where the
@@ -361,6 +362,13 @@ static void anderson(newmark *m) {
   mix(m, dg, c);
 }
 
+/* a := a + da, modified Newton's own step. */
+TTB_STATE_LOOPS
+static void plain(newmark *m) {
+  int i;
+  for (i = 0; i < m->nq; i++) m->a[i] += m->da[i];
+}
+
 /* xnew = [q_{n+1}, v_{n+1}] of the iterate a. */
 TTB_STATE_LOOPS
 static void predict(const newmark *m, double h, const double *x, double *xnew) {
@@ -479,7 +487,8 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
       need_setup = have_rhs = 1;
       continue; /* the same iterate (its rhs kept), a new Jacobian */
     }
-    anderson(m);
+    if (fresh) plain(m);
+    else anderson(m);
     old = norm;
   }
   if (rho > RHO_SLOW) m->refresh = 1;
