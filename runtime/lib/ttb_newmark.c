@@ -84,7 +84,9 @@
 #define MAX_ITER 10     /* iterations on one factorisation */
 #define ROUNDING (4.0 * DBL_EPSILON) /* a's own rounding, relative */
 #define AGE_PROBE 4     /* early refactorisations before an older factorisation is tried */
-#define AA_DEPTH 4      /* Anderson acceleration: differences kept */
+#define AA_DEPTH 4      /* Anderson acceleration: differences kept (wdots and mix are
+                           written for 4) */
+typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
