@@ -30,10 +30,28 @@
  * from step to step (modified Newton) and redone, with a new Jacobian, when
  * the step size changes (the last step, shorter), when the iteration
  * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
- * step, or at the next step when the step still converged) or fails. The
- * iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.| the RMS norm
- * of the increment's effect on the state, [beta h^2 da, gamma h da], with
- * weights 1 / (atol + rtol |x_i|), da_i counting only beyond a_i's own
+ * step, or at the next step when the step still converged) or fails, and
+ * at the start of a step when the factorisation is as old (in steps) as the
+ * last one that contracted too slowly (age_limit; every AGE_PROBE = 4th
+ * such renewal raises the limit by a step, to try an older one again): the
+ * in-step renewal would waste the iterations done before it (for
+ * models/fe_coach.lua 14 % of the rhs calls). An in-step renewal keeps the
+ * iterate and its rhs.
+ *
+ * The iteration on a kept factorisation (one of an earlier step) is
+ * accelerated by Anderson's mixing (depth AA_DEPTH = 4, the history cleared
+ * at each step and factorisation; anderson() below; on a fresh one it is
+ * modified Newton's own, as is the failure test below): a moving contact (a wheel on the rail's
+ * elements, its Hertz stiffness above the rail's own) changes the Jacobian
+ * in a few directions from step to step, and plain modified Newton then
+ * contracts by rho ~ 0.25 per iteration for 5 to 9 iterations, where the
+ * accelerated one (GMRES on the linearised step, preconditioned by the old
+ * factors) needs 3 to 5 (models/fe_coach.lua at the defaults: 33 300 rhs
+ * calls and 1 820 factorisations before both changes, 20 100 and 1 280
+ * after). The iterate a_k is accepted when |da_k| / (1 - rho) <= 0.1, |.|
+ * the RMS norm of the increment's effect on the state, [beta h^2 da,
+ * gamma h da], with the step's weights 1 / (atol + rtol |x_i|) (x_n's,
+ * computed once a step), da_i counting only beyond a_i's own
  * rounding, 4 eps |a_i| (an increment below it cannot move a). The rhs's
  * rounding sets a floor too: a stiff spring's force k q rounds to
  * k eps |q|, and v_{n+1} to gamma h k eps |q|, which tolerances below it
@@ -65,6 +83,10 @@
 #define RHO_DIVERGE 0.9 /* ... and this one with a fresh Jacobian fails */
 #define MAX_ITER 10     /* iterations on one factorisation */
 #define ROUNDING (4.0 * DBL_EPSILON) /* a's own rounding, relative */
+#define AGE_PROBE 4     /* early refactorisations before an older factorisation is tried */
+#define AA_DEPTH 4      /* Anderson acceleration: differences kept (wdots and mix are
+                           written for 4) */
+typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
@@ -79,8 +101,16 @@ typedef struct newmark {
   int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
   double *jv, *jval;        /* the system's Jacobian, J */
   double *a, *an, *da;      /* a_{n+1} iterated, a_n, the increment */
+  double *w;                /* the step's weights of an increment (increment_norm) */
+  int depth;                /* Anderson's history: at most AA_DEPTH differences */
+  int nhist, head, prev;    /* differences held, the slot of the newest, fprev/gprev set */
+  double *df, *dg;          /* AA_DEPTH x nq: differences of f and of a + f */
+  double *fprev, *gprev;    /* the last iterate's f and a + f */
+  double gram[AA_DEPTH][AA_DEPTH];
   double h_fact;            /* the step J was factorised for, 0 before the first */
   int refresh;              /* refactorise at the next step */
+  int age, age_limit, early; /* steps on this factorisation; the age at which the last one
+                               contracted too slowly (0: none), refactorisations since */
   long step;                /* steps begun */
 } newmark;
 
@@ -150,7 +180,7 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
     m->colptr = malloc(sizeof(int) * ((size_t)nq + 1 + (size_t)njv + (size_t)nq + (size_t)nq));
     m->pos = malloc(sizeof(int) * ((size_t)njv + 1));
     m->jv = malloc(sizeof(double) * ((size_t)njv + (size_t)njv + (size_t)nq + 1));
-    m->a = malloc(sizeof(double) * 3 * ((size_t)nq + 1));
+    m->a = malloc(sizeof(double) * (2 * AA_DEPTH + 6) * ((size_t)nq + 1));
   }
   if (!m || !m->colptr || !m->pos || !m->jv || !m->a) {
     free_state(m);
@@ -161,6 +191,12 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
   m->jval = m->jv + njv;
   m->an = m->a + nq;
   m->da = m->an + nq;
+  m->w = m->da + nq;
+  m->fprev = m->w + nq;
+  m->gprev = m->fprev + nq;
+  m->df = m->gprev + nq;
+  m->dg = m->df + (size_t)AA_DEPTH * nq;
+  m->depth = AA_DEPTH;
   m->method = o->method->name;
   m->nq = nq;
   m->alpha = o->method == ttb_hht ? o->hht_alpha : 0.0;
@@ -190,21 +226,149 @@ static void nm_end(ttb_eval *e) {
   e->state = NULL;
 }
 
-/* RMS over q and v of the increment's effect [beta h^2 d, gamma h d], d_i
-   the part of |da_i| beyond a_i's rounding, weights 1 / (atol + rtol |x_i|). */
+/* The weights of increment_norm for the step from x: w_i = (beta h^2 /
+   (atol + rtol |q_i|))^2 + (gamma h / (atol + rtol |v_i|))^2. */
 TTB_STATE_LOOPS
-static double increment_norm(const newmark *m, double h, const double *x) {
+static void weights(newmark *m, double h, const double *x) {
   const int nq = m->nq;
   const double cq = m->beta * h * h, cv = m->gamma * h;
+  int i;
+  for (i = 0; i < nq; i++) {
+    double rq = cq / (m->atol + m->rtol * fabs(x[i]));
+    double rv = cv / (m->atol + m->rtol * fabs(x[nq + i]));
+    m->w[i] = rq * rq + rv * rv;
+  }
+}
+
+/* RMS over q and v of the increment's effect [beta h^2 d, gamma h d], d_i
+   the part of |da_i| beyond a_i's rounding, weighted by the step's w. */
+TTB_STATE_LOOPS
+static double increment_norm(const newmark *m) {
+  const int nq = m->nq;
   double s = 0.0;
   int i;
   for (i = 0; i < nq; i++) {
     double d = fabs(m->da[i]) - ROUNDING * fabs(m->a[i]);
-    double rq = d > 0.0 ? cq * d / (m->atol + m->rtol * fabs(x[i])) : 0.0;
-    double rv = d > 0.0 ? cv * d / (m->atol + m->rtol * fabs(x[nq + i])) : 0.0;
-    s += rq * rq + rv * rv;
+    d = d > 0.0 ? d : 0.0;
+    s += d * d * m->w[i];
   }
   return sqrt(s / (2.0 * nq));
+}
+
+/* out_k = <x, y_k> in the step's weights, k < AA_DEPTH, in one pass (y_k
+   beyond those wanted may repeat one: their sums are not used). */
+TTB_STATE_LOOPS
+static void wdots(const newmark *m, const double *x, const double *const *y, double *out) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  const double *y0 = y[0], *y1 = y[1], *y2 = y[2], *y3 = y[3];
+  int i;
+  for (i = 0; i < m->nq; i++) {
+    double wx = m->w[i] * x[i];
+    s0 += wx * y0[i], s1 += wx * y1[i], s2 += wx * y2[i], s3 += wx * y3[i];
+  }
+  out[0] = s0, out[1] = s1, out[2] = s2, out[3] = s3;
+}
+
+/* The new differences df = f - fprev, dg = a + f - gprev, and fprev = f,
+   gprev = a + f. */
+TTB_STATE_LOOPS
+static void new_difference(newmark *m, double *df, double *dg) {
+  int i;
+  for (i = 0; i < m->nq; i++) {
+    double f = m->da[i], g = m->a[i] + f;
+    df[i] = f - m->fprev[i];
+    dg[i] = g - m->gprev[i];
+    m->fprev[i] = f;
+    m->gprev[i] = g;
+  }
+}
+
+/* a := a + f - sum_k c_k dG_k (c_k = 0 beyond those wanted). */
+TTB_STATE_LOOPS
+static void mix(newmark *m, const double *const *dg, const double *c) {
+  const double *g0 = dg[0], *g1 = dg[1], *g2 = dg[2], *g3 = dg[3], *f = m->da;
+  const double c0 = c[0], c1 = c[1], c2 = c[2], c3 = c[3];
+  int i;
+  for (i = 0; i < m->nq; i++)
+    m->a[i] += f[i] - (c0 * g0[i] + c1 * g1[i] + c2 * g2[i] + c3 * g3[i]);
+}
+
+/* Anderson's acceleration of the modified Newton iteration a := a + da
+   (Walker and Ni 2011): with f_k = da_k and g_k = a_k + f_k, the differences
+   dF_j, dG_j of the last ones, a_{k+1} = g_k - dG c, c minimising
+   |f_k - dF c| in the step's weights (normal equations, the oldest
+   differences dropped while they are nearly dependent). On a linear
+   problem GMRES preconditioned by the kept factorisation: the few
+   directions in which the Jacobian moved since (a moving contact) are
+   found in as many iterations instead of contracting by rho each. */
+static void anderson(newmark *m) {
+  const int nq = m->nq, depth = m->depth;
+  const double *df[AA_DEPTH], *dg[AA_DEPTH];
+  double dots[AA_DEPTH], c[AA_DEPTH];
+  int i, j, k, n, slot[AA_DEPTH];
+  if (depth <= 0 || !m->prev) { /* the step's (or factorisation's) first iterate */
+    for (i = 0; i < nq; i++) {
+      m->fprev[i] = m->da[i];
+      m->a[i] = m->gprev[i] = m->a[i] + m->da[i];
+    }
+    m->prev = 1;
+    return;
+  }
+  m->head = (m->head + 1) % depth;
+  if (m->nhist < depth) m->nhist++;
+  n = m->nhist;
+  for (k = 0; k < AA_DEPTH; k++) { /* newest first; the unused repeat the newest */
+    slot[k] = (m->head - (k < n ? k : 0) + depth) % depth;
+    df[k] = m->df + (size_t)slot[k] * nq;
+    dg[k] = m->dg + (size_t)slot[k] * nq;
+  }
+  new_difference(m, (double *)df[0], (double *)dg[0]);
+  wdots(m, df[0], df, dots);
+  for (k = 0; k < n; k++) m->gram[slot[0]][slot[k]] = m->gram[slot[k]][slot[0]] = dots[k];
+  wdots(m, m->da, df, dots);
+  while (n > 0) { /* least squares by Cholesky of the Gram matrix, dropping the oldest */
+    double g[AA_DEPTH][AA_DEPTH];
+    int ok = 1;
+    for (k = 0; k < n; k++)
+      for (j = 0; j < n; j++) g[k][j] = m->gram[slot[k]][slot[j]];
+    for (k = 0; k < n && ok; k++) {
+      double d = g[k][k];
+      for (j = 0; j < k; j++) d -= g[k][j] * g[k][j];
+      if (!(d > 1e-10 * g[k][k])) {
+        ok = 0;
+        break;
+      }
+      g[k][k] = sqrt(d);
+      for (i = k + 1; i < n; i++) {
+        double e = g[i][k];
+        for (j = 0; j < k; j++) e -= g[i][j] * g[k][j];
+        g[i][k] = e / g[k][k];
+      }
+    }
+    if (!ok) {
+      m->nhist = --n;
+      continue;
+    }
+    for (k = 0; k < n; k++) {
+      c[k] = dots[k];
+      for (j = 0; j < k; j++) c[k] -= g[k][j] * c[j];
+      c[k] /= g[k][k];
+    }
+    for (k = n - 1; k >= 0; k--) {
+      for (j = k + 1; j < n; j++) c[k] -= g[j][k] * c[j];
+      c[k] /= g[k][k];
+    }
+    break;
+  }
+  for (k = n; k < AA_DEPTH; k++) c[k] = 0.0;
+  mix(m, dg, c);
+}
+
+/* a := a + da, modified Newton's own step. */
+TTB_STATE_LOOPS
+static void plain(newmark *m) {
+  int i;
+  for (i = 0; i < m->nq; i++) m->a[i] += m->da[i];
 }
 
 /* xnew = [q_{n+1}, v_{n+1}] of the iterate a. */
@@ -243,8 +407,10 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
       if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
   }
   e->nsetup++;
+  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
   m->h_fact = h;
   m->refresh = 0;
+  m->age = 0;
   if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
     return ttb_fail(m->err, rc,
                     "%s: %s: the Newton matrix I - (1 + alpha)(beta h^2 da/dq + gamma h da/dq') "
@@ -290,14 +456,23 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   const int nq = m->nq;
   const double *fn = k1 + nq;
   double norm = 0.0, old = 0.0, rho = 0.0;
-  int i, rc, iter = 0, fresh = 0;
+  int i, rc, iter = 0, fresh = 0, have_rhs = 0;
   int need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  if (!need_setup && m->age_limit > 0 && m->age >= m->age_limit) {
+    need_setup = 1; /* this old a factorisation was too slow the last time */
+    if (++m->early >= AGE_PROBE) m->age_limit++, m->early = 0; /* try an older one now and then */
+  }
   (void)xerr, (void)work;
   if (m->step++ == 0) memcpy(m->an, fn, sizeof(double) * (size_t)nq);
   memcpy(m->a, m->an, sizeof(double) * (size_t)nq); /* the predictor a_{n+1} = a_n */
+  weights(m, h, x);
+  m->nhist = m->prev = 0;
   for (;;) {
-    predict(m, h, x, xnew);
-    if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+    if (!have_rhs) {
+      predict(m, h, x, xnew);
+      if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+    }
+    have_rhs = 0;
     if (need_setup) {
       if ((rc = setup(m, e, t + h, h, xnew))) return rc;
       need_setup = 0, fresh = 1, iter = 0, rho = 0.0;
@@ -305,18 +480,21 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     for (i = 0; i < nq; i++)
       m->da[i] = -(m->a[i] - (1.0 + m->alpha) * knew[nq + i] + m->alpha * fn[i]);
     ttb_klu_solve(m->klu, m->da);
-    norm = increment_norm(m, h, xnew);
+    norm = increment_norm(m);
     if (iter > 0) rho = norm / old;
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
       if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
-      need_setup = 1;
-      continue; /* the same iterate, a new Jacobian */
+      if (m->age > 0) m->age_limit = m->age, m->early = 0;
+      need_setup = have_rhs = 1;
+      continue; /* the same iterate (its rhs kept), a new Jacobian */
     }
-    for (i = 0; i < nq; i++) m->a[i] += m->da[i];
+    if (fresh) plain(m);
+    else anderson(m);
     old = norm;
   }
   if (rho > RHO_SLOW) m->refresh = 1;
+  m->age++;
   norm = error_estimate(m, h, x, xnew);
   if (norm > e->err_est_max) e->err_est_max = norm;
   memcpy(m->an, m->a, sizeof(double) * (size_t)nq);
