@@ -82,6 +82,8 @@ void ttb_instance_free(ttb_instance *in);
 /* Parameter `name` = value; TTB_EPARAM for an unknown name (suggesting the
    closest) or a value that is not finite. */
 int ttb_instance_set(ttb_instance *in, const char *name, double value, ttb_error *err);
+/* Parameter i (0 .. np-1) = value, with ttb_instance_set's check and message. */
+int ttb_instance_set_index(ttb_instance *in, int i, double value, ttb_error *err);
 /* One override "name=value" (as --set takes it). */
 int ttb_instance_assign(ttb_instance *in, const char *assignment, ttb_error *err);
 /* All np parameters at once. */

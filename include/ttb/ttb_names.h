@@ -21,6 +21,14 @@ const char *ttb_state_name(const ttb_model *m, int i, char *buf, size_t size);
    (the first of equals), or -1 when n == 0. */
 int ttb_closest_name(const char *name, const char *const *names, int n);
 
+/* The tail of a message on an unknown name, the one wording of the
+   suggestion: "; did you mean 'x'?" with x the closest of names[0..n)
+   (ttb_closest_name), written into buf (size bytes) and returned; `none`
+   (NULL: "") when n == 0. */
+#define TTB_DID_YOU_MEAN_MAX 300 /* a buf that holds any name */
+const char *ttb_did_you_mean(const char *name, const char *const *names, int n,
+                             const char *none, char *buf, size_t size);
+
 /* Index of name in names[0..n), or -1; of output / report `name` of m. */
 int ttb_name_index(const char *name, const char *const *names, int n);
 int ttb_output_index(const ttb_model *m, const char *name);

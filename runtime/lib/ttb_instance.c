@@ -51,9 +51,16 @@ int ttb_instance_set(ttb_instance *in, const char *name, double value, ttb_error
   const ttb_model *m = in->model;
   int i = ttb_param_index(m, name);
   if (i < 0) return ttb_unknown_param(err, m, name);
+  return ttb_instance_set_index(in, i, value, err);
+}
+
+int ttb_instance_set_index(ttb_instance *in, int i, double value, ttb_error *err) {
+  const ttb_model *m = in->model;
+  if (i < 0 || i >= m->np)
+    return ttb_fail(err, TTB_EPARAM, "model %s has no parameter %d", m->name, i);
   if (!isfinite(value))
-    return ttb_fail(err, TTB_EPARAM, "parameter %s: value %g is not a finite number", name,
-                    value);
+    return ttb_fail(err, TTB_EPARAM, "parameter %s: value %g is not a finite number",
+                    m->param_names[i], value);
   in->p[i] = value;
   in->updated = 0;
   return 0;
@@ -144,10 +151,10 @@ int ttb_instance_report(const ttb_instance *in, const char *name, double *value,
   double *r;
   int i = ttb_report_index(m, name), rc;
   if (i < 0) {
-    int c = ttb_closest_name(name, m->report_names, m->nreport);
-    return ttb_fail(err, TTB_EINVAL, "model %s has no report '%s'%s%s%s", m->name, name,
-                    c >= 0 ? "; did you mean '" : " (it has none)", c >= 0 ? m->report_names[c] : "",
-                    c >= 0 ? "'?" : "");
+    char tail[TTB_DID_YOU_MEAN_MAX];
+    return ttb_fail(err, TTB_EINVAL, "model %s has no report '%s'%s", m->name, name,
+                    ttb_did_you_mean(name, m->report_names, m->nreport, " (it has none)", tail,
+                                     sizeof tail));
   }
   if (!(r = malloc(sizeof(double) * (size_t)m->nreport)))
     return ttb_fail(err, TTB_ENOMEM, "out of memory");

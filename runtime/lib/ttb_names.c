@@ -49,6 +49,14 @@ int ttb_closest_name(const char *name, const char *const *names, int n) {
   return best;
 }
 
+const char *ttb_did_you_mean(const char *name, const char *const *names, int n,
+                             const char *none, char *buf, size_t size) {
+  int c = ttb_closest_name(name, names, n);
+  if (c < 0) return none ? none : "";
+  snprintf(buf, size, "; did you mean '%s'?", names[c]);
+  return buf;
+}
+
 int ttb_model_fail(ttb_error *err, const ttb_model *m, const char *fn, int rc,
                    const char *context) {
   if (rc > 0 && rc <= m->nq)
@@ -75,12 +83,12 @@ int ttb_output_index(const ttb_model *m, const char *name) {
 }
 
 int ttb_input_index(const ttb_model *m, const char *name, ttb_error *err) {
-  int k = ttb_name_index(name, m->input_names, m->ninput), c;
+  int k = ttb_name_index(name, m->input_names, m->ninput);
+  char tail[TTB_DID_YOU_MEAN_MAX];
   if (k >= 0) return k;
-  c = ttb_closest_name(name, m->input_names, m->ninput);
-  return ttb_fail(err, TTB_EINVAL, "model %s has no input '%s'%s%s%s", m->name, name,
-                  c >= 0 ? "; did you mean '" : " (it has none)", c >= 0 ? m->input_names[c] : "",
-                  c >= 0 ? "'?" : "");
+  return ttb_fail(err, TTB_EINVAL, "model %s has no input '%s'%s", m->name, name,
+                  ttb_did_you_mean(name, m->input_names, m->ninput, " (it has none)", tail,
+                                   sizeof tail));
 }
 
 int ttb_report_index(const ttb_model *m, const char *name) {

@@ -16,14 +16,14 @@ int ttb_param_index(const ttb_model *m, const char *name) {
 }
 
 int ttb_unknown_param(ttb_error *err, const ttb_model *m, const char *name) {
-  int c = ttb_closest_name(name, m->param_names, m->np);
   const char *more = strlen(name) > 60 ? "..." : "";
-  if (c < 0)
+  char tail[TTB_DID_YOU_MEAN_MAX];
+  if (m->np == 0)
     return ttb_fail(err, TTB_EPARAM, "model %s has no parameters; '%.60s%s' is unknown", m->name,
                     name, more);
-  return ttb_fail(err, TTB_EPARAM,
-                  "model %s has no parameter '%.60s%s'; did you mean '%s'? (ttb info %s lists them)",
-                  m->name, name, more, m->param_names[c], m->name);
+  return ttb_fail(err, TTB_EPARAM, "model %s has no parameter '%.60s%s'%s (ttb info %s lists them)",
+                  m->name, name, more,
+                  ttb_did_you_mean(name, m->param_names, m->np, NULL, tail, sizeof tail), m->name);
 }
 
 int ttb_params_set(const ttb_model *m, double *p, const char *assignment, ttb_error *err) {
