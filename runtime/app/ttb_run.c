@@ -1,4 +1,5 @@
-/* ttb_run.c: the run job. */
+/* ttb_run.c: the run job: the options checked and applied to an instance,
+   one crossing (ttb_simulate) into a recorder, the results written. */
 #include "ttb_run.h"
 
 #include <math.h>
@@ -15,10 +16,8 @@
 #include "ttb_names.h"
 #include "ttb_plot.h"
 #include "ttb_recorder.h"
-#include "ttb_static.h"
+#include "ttb_simulate.h"
 #include "ttb_summary.h"
-
-#define DEFAULT_OUTPUTS 1000 /* output intervals when none is asked for */
 
 void ttb_run_defaults(ttb_run_opts *o) {
   memset(o, 0, sizeof *o);
@@ -39,33 +38,16 @@ static int output_columns(const ttb_model *m, const char *list, int *cols, int *
       if (strlen(m->output_names[i]) == len && strncmp(m->output_names[i], s, len) == 0)
         found = i;
     if (found < 0) {
-      char name[256];
+      char name[256], tail[TTB_DID_YOU_MEAN_MAX];
       snprintf(name, sizeof name, "%.*s", (int)len, s);
-      i = ttb_closest_name(name, m->output_names, m->ny);
-      return ttb_fail(err, TTB_EINVAL, "model %s has no output '%s'%s%s%s", m->name, name,
-                      i >= 0 ? "; did you mean '" : "", i >= 0 ? m->output_names[i] : "",
-                      i >= 0 ? "'?" : "");
+      return ttb_fail(err, TTB_EINVAL, "model %s has no output '%s'%s", m->name, name,
+                      ttb_did_you_mean(name, m->output_names, m->ny, NULL, tail, sizeof tail));
     }
     if (*n < m->ny) cols[(*n)++] = found;
     s += len;
     if (*s == ',') s++;
   }
   return 0;
-}
-
-/* The modes about the initial state: a fixed step beyond the method's
-   stability limit refused, an indefinite stiffness warned about on the log. */
-static int check_modes(const ttb_instance *in, const ttb_run_opts *o,
-                       const ttb_integrate_opts *io, ttb_error *err) {
-  double omega2_min;
-  int unstable, rc = ttb_instance_check_modes(in, 0.0, io, &unstable, &omega2_min, err);
-  if (!rc && unstable && o->log)
-    fprintf(o->log, "warning: %s: the stiffness at the %s is indefinite: %d mode%s with "
-            "omega^2 < 0 (lowest %g (rad/s)^2, growing like exp(%.3g t), t in s); the state "
-            "is unstable (ttb modes lists them)\n", in->label,
-            o->from_rest ? "initial state (rest)" : "static equilibrium", unstable,
-            unstable == 1 ? "" : "s", omega2_min, sqrt(-omega2_min));
-  return rc;
 }
 
 /* The name before '=' of assignment "NAME=..." into buf (size bytes). */
@@ -102,11 +84,8 @@ static int set_by_modes(const ttb_run_opts *o, ttb_error *err) {
   return 0;
 }
 
-/* The instance set up for the run: overrides, input profiles, work array,
-   end time and the initial state; and the defaulted output schedule. */
-static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *io,
-                   ttb_error *err) {
-  const ttb_model *m = in->model;
+/* The instance set up for the run: overrides, input profiles, bridge modes. */
+static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_error *err) {
   int i, rc;
   if ((rc = given_twice("--input", o->inputs, o->ninputs, err)) ||
       (rc = given_twice("--modes", o->modes, o->nmodes, err)))
@@ -118,87 +97,53 @@ static int prepare(ttb_instance *in, const ttb_run_opts *o, ttb_integrate_opts *
     if ((rc = ttb_instance_input_assign(in, o->inputs[i], err))) return rc;
   for (i = 0; i < o->nmodes; i++)
     if ((rc = ttb_instance_modes_assign(in, o->modes[i], err))) return rc;
-  if ((rc = ttb_instance_update(in, err))) return rc;
-  if (o->t_end != 0.0) in->t_end = o->t_end;
-  else if (!m->duration)
-    return ttb_fail(err, TTB_EINVAL, "model %s names no duration: give an end time (--t-end)",
-                    m->name);
-  if (!(in->t_end > 0.0 && isfinite(in->t_end)))
-    return ttb_fail(err, TTB_EINVAL,
-                    "model %s: end time %g s%s is not a positive finite time%s", m->name,
-                    in->t_end, o->t_end != 0.0 ? "" : " (the model's duration at these parameters)",
-                    o->t_end != 0.0 ? "" : ": is a speed or a length zero? (or give --t-end)");
-  if ((rc = ttb_instance_check_inputs(in, 0.0, in->t_end, err))) return rc;
+  return 0;
+}
+
+/* Room to reserve for the recorded rows (the history grows beyond it). */
+static long expected_rows(double t_end, const ttb_integrate_opts *io) {
+  double rows = io->out_dt > 0.0 ? t_end / io->out_dt + 2 : TTB_SIMULATE_OUTPUTS + 2;
+  return (long)fmin(rows, 1e6);
+}
+
+/* What the run keeps while it integrates (the ready hook's and sink's ctx). */
+typedef struct run_state {
+  const ttb_run_opts *o;
+  ttb_recorder r;
+  ttb_event_log events;
+} run_state;
+
+/* ttb_simulate's ready hook: the input profiles and a warning on unstable
+   modes on the log, the recorder sized to the end time, the run's line. */
+static int ready(void *ctx, const ttb_instance *in, const ttb_simulate_start *st,
+                 ttb_error *err) {
+  run_state *rs = ctx;
+  const ttb_run_opts *o = rs->o;
+  const ttb_model *m = in->model;
+  int i;
   for (i = 0; o->log && i < m->ninput; i++) {
     double first, last;
     long n = ttb_instance_input_range(in, i, &first, &last);
     if (n) fprintf(o->log, "input %s: %ld samples, x = %g to %g m\n", m->input_names[i], n, first,
                    last);
   }
-  *io = o->integ;
-  if (io->out_dt == 0.0 && io->out_every == 0) {
-    if (ttb_stepper_adaptive(io->method))
-      io->out_dt = in->t_end / DEFAULT_OUTPUTS;
-    else if (io->dt > 0.0) /* a count beyond a long fails ttb_integrate's step limit */
-      io->out_every = (long)fmin(1e15, fmax(1.0, floor(in->t_end / io->dt / DEFAULT_OUTPUTS + 0.5)));
-  }
-  if (!o->from_rest && (rc = ttb_instance_equilibrium(in, 0.0, err))) return rc;
-  return check_modes(in, o, io, err);
+  if (st->unstable && o->log)
+    fprintf(o->log, "warning: %s: the stiffness at the %s is indefinite: %d mode%s with "
+            "omega^2 < 0 (lowest %g (rad/s)^2, growing like exp(%.3g t), t in s); the state "
+            "is unstable (ttb modes lists them)\n", in->label,
+            o->from_rest ? "initial state (rest)" : "static equilibrium", st->unstable,
+            st->unstable == 1 ? "" : "s", st->omega2_min, sqrt(-st->omega2_min));
+  if (o->log)
+    fprintf(o->log, "%s: %s from t = 0 to %g s, %s\n", m->name,
+            o->quasi_static ? "quasi-static" : ttb_stepper_name(st->integ->method), st->t_end,
+            o->quasi_static ? "the static equilibrium at every output time"
+            : o->from_rest  ? "from rest"
+                            : "from static equilibrium");
+  return ttb_recorder_init(&rs->r, in, NULL, 0, expected_rows(st->t_end, st->integ), err);
 }
 
-/* The quasi-static response: at every output time t_j (io's out_dt, else
-   DEFAULT_OUTPUTS of them) the static equilibrium q_s(t_j), Newton from
-   q_s(t_{j-1}) (from there in halved steps of time when Newton fails), recorded
-   as x = [q_s, 0] with x' = 0. stats->steps counts
-   the equilibria, stats->nrhs their Newton iterations. */
-static int quasi_static(ttb_instance *in, const ttb_integrate_opts *io, ttb_recorder *r,
-                        ttb_integrate_stats *stats, ttb_error *err) {
-  const ttb_model *m = in->model;
-  double dt = io->out_dt > 0.0 ? io->out_dt : in->t_end / DEFAULT_OUTPUTS;
-  long n = (long)ceil(in->t_end / dt - 1e-9), j;
-  double *x = calloc(2 * (size_t)m->nx, sizeof *x), *xdot = x + m->nx;
-  int rc = 0, it;
-  if (!x) return ttb_fail(err, TTB_ENOMEM, "out of memory for model %s", m->name);
-  memset(stats, 0, sizeof *stats);
-  memcpy(x, in->x0, sizeof(double) * (size_t)m->nq); /* the equilibrium at t = 0 (prepare) */
-  double *back = calloc((size_t)m->nq, sizeof *back), t_prev = 0.0;
-  if (!back) {
-    free(x);
-    return ttb_fail(err, TTB_ENOMEM, "out of memory for model %s", m->name);
-  }
-  for (j = 0; j <= n && rc == 0; j++) {
-    double t = j == n ? in->t_end : j * dt;
-    memcpy(back, x, sizeof(double) * (size_t)m->nq);
-    rc = ttb_static_solve(m, in->p, in->w, t, x, NULL, &it, err);
-    /* a Newton start too far from the new equilibrium (a wheel that would
-       lift off the rail where it was): walk there in halved steps */
-    for (int halves = 1; rc && halves <= 12; halves++) {
-      long k, parts = 1L << halves;
-      memcpy(x, back, sizeof(double) * (size_t)m->nq);
-      for (k = 1, rc = 0; k <= parts && rc == 0; k++)
-        rc = ttb_static_solve(m, in->p, in->w, t_prev + (t - t_prev) * k / parts, x, NULL, &it, err);
-      stats->nrhs += it;
-    }
-    t_prev = t;
-    if (rc) {
-      char what[TTB_ERROR_MAX];
-      snprintf(what, sizeof what, "%s", err->msg);
-      rc = ttb_fail(err, rc, "quasi-static response at t = %g s: %s", t, what);
-      break;
-    }
-    stats->steps++, stats->nrhs += it;
-    stats->t = t;
-    rc = ttb_recorder_output(r, t, x, xdot, err);
-  }
-  free(back);
-  free(x);
-  return rc;
-}
-
-/* Room to reserve for the recorded rows (the history grows beyond it). */
-static long expected_rows(double t_end, const ttb_integrate_opts *io) {
-  double rows = io->out_dt > 0.0 ? t_end / io->out_dt + 2 : DEFAULT_OUTPUTS + 2;
-  return (long)fmin(rows, 1e6);
+static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
+  return ttb_recorder_output(&((run_state *)ctx)->r, t, x, xdot, err);
 }
 
 /* The comfort table of the columns comfort[0..ncomfort) into c. */
@@ -282,12 +227,10 @@ done:
 }
 
 int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
-  ttb_recorder r;
-  ttb_event_log events;
-  ttb_integrate_opts io;
+  run_state rs;
+  ttb_simulate_opts so;
   ttb_integrate_stats stats;
   ttb_instance *in;
-  ttb_system sys;
   int *cols, ncols = 0, ncomfort = 0, i, rc;
   clock_t c0;
 
@@ -295,8 +238,8 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
   if (o->quasi_static && o->from_rest)
     return ttb_fail(err, TTB_EINVAL, "--quasi-static is a sequence of static equilibria: it "
                     "cannot start from rest (--from-rest)");
-  memset(&r, 0, sizeof r);
-  memset(&events, 0, sizeof events);
+  memset(&rs, 0, sizeof rs);
+  rs.o = o;
   if (!(in = ttb_instance_new(m, err))) return TTB_ENOMEM;
   if (!(cols = malloc(sizeof(int) * 2 * (size_t)m->ny))) { /* plotted, then comfort */
     ttb_instance_free(in);
@@ -311,24 +254,18 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
                     m->output_units[cols[m->ny + i]]);
       goto done;
     }
-  if ((rc = prepare(in, o, &io, err))) goto done;
-  rc = ttb_recorder_init(&r, in, NULL, 0, expected_rows(in->t_end, &io), err);
-  if (rc || (rc = ttb_event_log_init(&events, in, err))) goto done;
-  if (events.n) io.events = &events.events;
-  if (o->log)
-    fprintf(o->log, "%s: %s from t = 0 to %g s, %s\n", m->name,
-            o->quasi_static ? "quasi-static" : ttb_stepper_name(io.method), in->t_end,
-            o->quasi_static ? "the static equilibrium at every output time"
-            : o->from_rest  ? "from rest"
-                            : "from static equilibrium");
+  if ((rc = prepare(in, o, err)) || (rc = ttb_event_log_init(&rs.events, in, err))) goto done;
+  ttb_simulate_defaults(&so);
+  so.integ = o->integ;
+  if (rs.events.n) so.integ.events = &rs.events.events;
+  so.t_end = o->t_end;
+  so.from_rest = o->from_rest;
+  so.quasi_static = o->quasi_static;
+  so.outputs = TTB_SIMULATE_OUTPUTS;
+  so.ready = ready;
   c0 = clock();
-  sys = ttb_instance_system(in);
-  if (o->quasi_static)
-    rc = quasi_static(in, &io, &r, &stats, err);
-  else
-    rc = ttb_integrate(&sys, 0.0, in->x0, in->t_end, &io, ttb_recorder_output, &r, &stats, err);
-  if (rc) goto done;
-  ttb_event_log_finish(&events, in->t_end);
+  if ((rc = ttb_simulate(in, &so, record, &rs, &stats, err))) goto done;
+  ttb_event_log_finish(&rs.events, in->t_end);
   if (o->log) {
     if (o->quasi_static)
       fprintf(o->log, "%ld static equilibria, %ld Newton iterations", stats.steps, stats.nrhs);
@@ -337,14 +274,14 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
               stats.nrhs);
     if (stats.njac) fprintf(o->log, ", %ld Jacobians, %ld factorisations", stats.njac,
                             stats.nsetup);
-    if (io.method == ttb_newmark || io.method == ttb_hht)
+    if (o->integ.method == ttb_newmark || o->integ.method == ttb_hht)
       fprintf(o->log, ", largest local error estimate %.3g (1 = the tolerances)", stats.err_est_max);
     fprintf(o->log, ", %.3g s CPU\n", (double)(clock() - c0) / CLOCKS_PER_SEC);
   }
-  rc = write_results(m, o, &r.rec, &events, cols, ncols, cols + m->ny, ncomfort, err);
+  rc = write_results(m, o, &rs.r.rec, &rs.events, cols, ncols, cols + m->ny, ncomfort, err);
 done:
-  ttb_event_log_free(&events);
-  ttb_recorder_free(&r);
+  ttb_event_log_free(&rs.events);
+  ttb_recorder_free(&rs.r);
   ttb_instance_free(in);
   free(cols);
   return rc;
