@@ -1,4 +1,5 @@
-/* ttb_sweep.c: a sweep's grid and statistics from their text, and one point's run. */
+/* ttb_sweep.c: a sweep's grid and statistics from their text, and one point's run
+   (its parameters through ttb_instance_set_index, its crossing by ttb_simulate). */
 #define _POSIX_C_SOURCE 200809L
 #include "ttb_sweep.h"
 
@@ -12,6 +13,7 @@
 #include "ttb_params.h"
 #include "ttb_number.h"
 #include "ttb_recorder.h"
+#include "ttb_simulate.h"
 #include "ttb_sperling.h"
 
 #define EXACT_DIGITS 15 /* decimal grids are exact up to this many digits */
@@ -366,12 +368,10 @@ const char *ttb_sweep_label_except(const ttb_sweep *s, long i, int from, int exc
 
 static int output_named(const ttb_model *m, const char *spec, const char *name, int *out,
                         ttb_error *err) {
-  int c;
+  char tail[TTB_DID_YOU_MEAN_MAX];
   if ((*out = ttb_output_index(m, name)) >= 0) return 0;
-  c = ttb_closest_name(name, m->output_names, m->ny);
-  return ttb_fail(err, TTB_EINVAL, "--collect %s: model %s has no output '%s'%s%s%s", spec,
-                  m->name, name, c >= 0 ? "; did you mean '" : "", c >= 0 ? m->output_names[c] : "",
-                  c >= 0 ? "'?" : "");
+  return ttb_fail(err, TTB_EINVAL, "--collect %s: model %s has no output '%s'%s", spec, m->name,
+                  name, ttb_did_you_mean(name, m->output_names, m->ny, NULL, tail, sizeof tail));
 }
 
 /* The column of output o among the recorded ones, added when new. */
@@ -532,36 +532,31 @@ static double stat_value(const collector *c, int k) {
   }
 }
 
-void ttb_sweep_set_point(const ttb_sweep *s, ttb_instance *in, long i) {
-  int a;
+int ttb_sweep_set_point(const ttb_sweep *s, ttb_instance *in, long i, ttb_error *err) {
+  int a, rc;
   ttb_instance_set_params(in, s->base);
   for (a = 0; a < s->naxes; a++)
-    if (s->axes[a].param >= 0)
-      in->p[s->axes[a].param] = ttb_sweep_value(s, a, ttb_sweep_index(s, i, a));
+    if (s->axes[a].param >= 0 &&
+        (rc = ttb_instance_set_index(in, s->axes[a].param,
+                                     ttb_sweep_value(s, a, ttb_sweep_index(s, i, a)), err)))
+      return rc;
+  return 0;
 }
 
-/* The run of point i into c (its recorder set up here). */
+/* The run of point i into c (its recorder set up here): one crossing
+   (ttb_simulate), every step recorded, at least s->samples samples. */
 static int run_point(const ttb_sweep *s, ttb_instance *in, long i, collector *c,
                      ttb_error *err) {
-  ttb_integrate_opts o = s->integ;
-  ttb_system sys;
-  double t_end, omega2_min;
-  int rc, unstable;
-  ttb_sweep_set_point(s, in, i);
-  if ((rc = ttb_sweep_attach(s, in, i, err)) || (rc = ttb_instance_update(in, err))) return rc;
-  t_end = s->t_end > 0.0 ? s->t_end : in->t_end;
-  if (!(t_end > 0.0))
-    return ttb_fail(err, TTB_EINVAL, "model %s names no duration here (%g s): give an end time "
-                    "(--t-end)", s->m->name, t_end);
-  if ((s->ninputs || s->rails) && (rc = ttb_instance_check_inputs(in, 0.0, t_end, err)))
+  ttb_simulate_opts o;
+  int rc;
+  if ((rc = ttb_sweep_set_point(s, in, i, err)) || (rc = ttb_sweep_attach(s, in, i, err)) ||
+      (rc = ttb_recorder_init_summary(&c->r, in, s->cols, s->ncols, c->sum, err)))
     return rc;
-  if ((rc = ttb_instance_equilibrium(in, 0.0, err))) return rc;
-  if ((rc = ttb_instance_check_modes(in, 0.0, &o, &unstable, &omega2_min, err))) return rc;
-  if (o.out_dt == 0.0 && o.out_every == 0) o.out_every = 1;
-  if (s->samples > 0 && o.out_dt == 0.0) o.out_gap = t_end / (double)s->samples;
-  if ((rc = ttb_recorder_init_summary(&c->r, in, s->cols, s->ncols, c->sum, err))) return rc;
-  sys = ttb_instance_system(in);
-  rc = ttb_integrate(&sys, 0.0, in->x0, t_end, &o, collect_output, c, NULL, err);
+  ttb_simulate_defaults(&o);
+  o.integ = s->integ;
+  o.t_end = s->t_end;
+  o.samples = s->samples;
+  rc = ttb_simulate(in, &o, collect_output, c, NULL, err);
   ttb_recorder_finish(&c->r);
   ttb_recorder_free(&c->r);
   return rc;

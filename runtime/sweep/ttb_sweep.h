@@ -179,8 +179,9 @@ const char *ttb_sweep_label(const ttb_sweep *s, long i, int from, char *buf, siz
 const char *ttb_sweep_label_except(const ttb_sweep *s, long i, int from, int except, char *buf,
                                    size_t size);
 
-/* The parameters of point i into in (the base, then its axes' values). */
-void ttb_sweep_set_point(const ttb_sweep *s, ttb_instance *in, long i);
+/* The parameters of point i into in (the base, then its axes' values, each
+   through ttb_instance_set_index: TTB_EPARAM for a value that is not finite). */
+int ttb_sweep_set_point(const ttb_sweep *s, ttb_instance *in, long i, ttb_error *err);
 
 /* The profiles of point i attached to in: the files' and, with rails, the
    rails of its seed over the sweep's range (ttb_sweep_prepare). */

@@ -8,6 +8,7 @@
 
 #include "ttb_hash.h"
 #include "ttb_names.h"
+#include "ttb_simulate.h"
 #include "ttb_sweep.h"
 
 /* err's message after "<option> <value>: ", status rc. */
@@ -112,10 +113,11 @@ int ttb_sweep_prepare(ttb_sweep *s, ttb_error *err) {
   for (i = 0; rc == 0 && i < s->npoints; i++) { /* each combination of the other axes */
     double from, length;
     if (s->seed_axis >= 0 && ttb_sweep_index(s, i, s->seed_axis) != 0) continue;
-    ttb_sweep_set_point(s, in, i);
-    if ((rc = ttb_instance_update(in, err)) == 0 &&
-        (rc = ttb_rails_range(s->rails, in, 0.0, s->t_end > 0.0 ? s->t_end : in->t_end, &from,
-                              &length, err)) == 0)
+    double t_end;
+    if ((rc = ttb_sweep_set_point(s, in, i, err)) == 0 &&
+        (rc = ttb_instance_update(in, err)) == 0 &&
+        (rc = ttb_end_time(s->m, in->p, s->t_end, NULL, &t_end, err)) == 0 &&
+        (rc = ttb_rails_range(s->rails, in, 0.0, t_end, &from, &length, err)) == 0)
       lo = fmin(lo, from), hi = fmax(hi, from + length);
   }
   ttb_instance_free(in);
