@@ -9,6 +9,7 @@
 
 #include "ttb_names.h"
 #include "ttb_params.h"
+#include "ttb_simulate.h"
 #include "ttb_table.h"
 
 #define MAX_SETS 64 /* overrides of one run */
@@ -35,21 +36,12 @@ static int stat_of(const char *name) {
   return -1;
 }
 
-/* "; did you mean 'x'?" for the closest of names, or "". */
-static const char *suggest(const char *name, const char *const *names, int n, char *buf,
-                           size_t size) {
-  int i = ttb_closest_name(name, names, n);
-  if (i < 0) return "";
-  snprintf(buf, size, "; did you mean '%s'?", names[i]);
-  return buf;
-}
-
 static int param_index(const ttb_model *m, const char *where, const char *name, int *idx,
                        ttb_error *err) {
   char s[300];
   if ((*idx = ttb_param_index(m, name)) >= 0) return 0;
   return ttb_fail(err, TTB_EPARAM, "%s model %s has no parameter '%s'%s", where, m->name, name,
-                  suggest(name, m->param_names, m->np, s, sizeof s));
+                  ttb_did_you_mean(name, m->param_names, m->np, NULL, s, sizeof s));
 }
 
 static int output_index(const ttb_model *m, const char *where, const char *name, int *idx,
@@ -59,7 +51,7 @@ static int output_index(const ttb_model *m, const char *where, const char *name,
   for (i = 0; i < m->ny; i++)
     if (strcmp(m->output_names[i], name) == 0) return *idx = i, 0;
   return ttb_fail(err, TTB_EINVAL, "%s model %s has no output '%s'%s", where, m->name, name,
-                  suggest(name, m->output_names, m->ny, s, sizeof s));
+                  ttb_did_you_mean(name, m->output_names, m->ny, NULL, s, sizeof s));
 }
 
 static int fitted(const ttb_fit_problem *pb, int index) {
@@ -162,17 +154,11 @@ static int find_run(builder *b, const int *idx, const double *val, int n,
   memcpy(r->p, b->base, sizeof(double) * (size_t)m->np);
   for (i = 0; i < n; i++) r->p[idx[i]] = val[i];
   for (i = 0; i < pb->nf; i++) r->p[pb->par[i].index] = pb->par[i].start;
-  r->t_end = b->spec->t_end;
-  if (r->t_end == 0.0) {
-    if (!m->duration)
-      return ttb_fail(err, TTB_EINVAL, "model %s names no duration: give solver { t_end = ... }",
-                      m->name);
-    if ((rc = m->duration(r->p, &r->t_end)))
-      return ttb_fail(err, TTB_EMODEL, "model %s: duration failed with code %d", m->name, rc);
+  if ((rc = ttb_end_time(m, r->p, b->spec->t_end, "solver { t_end = ... }", &r->t_end, err))) {
+    char msg[TTB_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
+    return ttb_fail(err, rc, "run (%s): %s", r->label, msg);
   }
-  if (!(r->t_end > 0.0))
-    return ttb_fail(err, TTB_EINVAL, "model %s: end time %g s of run (%s) is not positive",
-                    m->name, r->t_end, r->label);
   return 0;
 }
 
@@ -401,7 +387,7 @@ static int features(builder *b, int ds, const ttb_fit_spec_data *d, const ttb_ta
         rc = ttb_fail(err, TTB_EPARAM, "%s: model %s has no parameter '%s'%s (map the column "
                       "with columns = { %s = \"param\" } or ignore it, at %s)",
                       ttb_table_where(t, -1, c, where, sizeof where), m->name, pn,
-                      suggest(pn, m->param_names, m->np, s, sizeof s), h, d->where);
+                      ttb_did_you_mean(pn, m->param_names, m->np, NULL, s, sizeof s), h, d->where);
       } else if (fitted(b->pb, pidx[c])) {
         rc = ttb_fail(err, TTB_EINVAL, "%s: sets parameter %s, which is fitted",
                       ttb_table_where(t, -1, c, where, sizeof where), m->param_names[pidx[c]]);
@@ -565,8 +551,8 @@ static int profiles(ttb_fit_problem *pb, const ttb_fit_spec *sp, ttb_error *err)
     for (k = 0; k < m->ninput && strcmp(m->input_names[k], sp->inputs[i].name) != 0; k++) continue;
     if (k == m->ninput)
       return ttb_fail(err, TTB_EINVAL, "%s input: model %s has no input '%s'%s", sp->inputs_where,
-                      m->name, sp->inputs[i].name, m->ninput ? suggest(sp->inputs[i].name,
-                      m->input_names, m->ninput, s, sizeof s) : " (it has none)");
+                      m->name, sp->inputs[i].name, ttb_did_you_mean(sp->inputs[i].name,
+                      m->input_names, m->ninput, " (it has none)", s, sizeof s));
     pr->input = m->input_names[k];
     if ((rc = ttb_profile_read(sp->inputs[i].file, pr->input, m->input_units[k], &pr->d, err))) {
       snprintf(msg, sizeof msg, "%s", err ? err->msg : "");
