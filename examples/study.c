@@ -1,4 +1,4 @@
-/* study.c: model instances, crossings and modes of the studies. */
+/* study.c: model instances, crossings (ttb_simulate) and modes of the studies. */
 #include "study.h"
 
 #include <stdlib.h>
@@ -7,6 +7,7 @@
 #include "ttb_integrate.h"
 #include "ttb_modes.h"
 #include "ttb_names.h"
+#include "ttb_simulate.h"
 
 ttb_instance *study_instance(const ttb_model *m, const char *const *names, const double *values,
                              int n, int want_x0, ttb_error *err) {
@@ -24,22 +25,40 @@ int study_output(const ttb_model *m, const char *name, ttb_error *err) {
   return i >= 0 ? i : ttb_fail(err, TTB_EINVAL, "model %s has no output %s", m->name, name);
 }
 
-int study_crossing(const ttb_instance *in, double dt, const int *cols, int ncol,
-                   ttb_recorder *r, ttb_error *err) {
-  ttb_integrate_opts o;
-  ttb_system sys = ttb_instance_system(in);
+/* The recorder of a crossing, set up by ttb_simulate's ready hook. */
+typedef struct crossing {
+  ttb_recorder *r;
+  const int *cols;
+  int ncol;
+  double dt;
+} crossing;
+
+static int ready(void *ctx, const ttb_instance *in, const ttb_simulate_start *st,
+                 ttb_error *err) {
+  crossing *c = ctx;
+  return ttb_recorder_init(c->r, in, c->cols, c->ncol, (long)(st->t_end / c->dt) + 2, err);
+}
+
+static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
+  return ttb_recorder_output(((crossing *)ctx)->r, t, x, xdot, err);
+}
+
+int study_crossing(ttb_instance *in, double dt, const int *cols, int ncol, ttb_recorder *r,
+                   ttb_error *err) {
+  crossing c = {r, cols, ncol, dt};
+  ttb_simulate_opts o;
   int rc;
-  ttb_integrate_defaults(&o);
-  o.method = ttb_rk4;
-  o.dt = dt;
-  o.out_every = 1;
-  if ((rc = ttb_recorder_init(r, in, cols, ncol, (long)(in->t_end / dt) + 2, err))) return rc;
-  rc = ttb_integrate(&sys, 0.0, in->x0, in->t_end, &o, ttb_recorder_output, r, NULL, err);
-  if (rc) ttb_recorder_free(r);
+  memset(r, 0, sizeof *r);
+  ttb_simulate_defaults(&o);
+  o.integ.method = ttb_rk4;
+  o.integ.dt = dt;
+  o.integ.out_every = 1;
+  o.ready = ready;
+  if ((rc = ttb_simulate(in, &o, record, &c, NULL, err))) ttb_recorder_free(r);
   return rc;
 }
 
-int study_kept_crossing(const ttb_instance *in, double dt, const int *cols, int ncol,
+int study_kept_crossing(ttb_instance *in, double dt, const int *cols, int ncol,
                         const char *const *names, const char *const *units, ttb_history *kept,
                         ttb_summary_stat *stat, ttb_error *err) {
   ttb_recorder r;

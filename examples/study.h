@@ -22,12 +22,14 @@ ttb_instance *study_instance(const ttb_model *m, const char *const *names, const
                              int n, int want_x0, ttb_error *err);
 
 /*
- * One crossing: classical RK4 at step dt from (0, x0) to t_end, outputs
- * cols[0..ncol) recorded at every step into r->rec (r initialised here, to be
- * released with ttb_recorder_free; relative outputs as the change from t = 0).
+ * One crossing (ttb_simulate: update, the model's duration, the inputs'
+ * coverage, the static equilibrium, the modes check): classical RK4 at step
+ * dt from t = 0 to the duration, outputs cols[0..ncol) recorded at every step
+ * into r->rec (r initialised here, to be released with ttb_recorder_free;
+ * relative outputs as the change from t = 0).
  */
-int study_crossing(const ttb_instance *in, double dt, const int *cols, int ncol,
-                   ttb_recorder *r, ttb_error *err);
+int study_crossing(ttb_instance *in, double dt, const int *cols, int ncol, ttb_recorder *r,
+                   ttb_error *err);
 
 /*
  * Modes of in's model about x0 with only the coordinates matching patterns
@@ -40,7 +42,7 @@ int study_modes(const ttb_instance *in, const char *patterns, int *n, double *om
 
 /* study_crossing, keeping the recorded history in *kept (its columns named
    names[] with units[], arrays that outlive it) and its summary in stat. */
-int study_kept_crossing(const ttb_instance *in, double dt, const int *cols, int ncol,
+int study_kept_crossing(ttb_instance *in, double dt, const int *cols, int ncol,
                         const char *const *names, const char *const *units, ttb_history *kept,
                         ttb_summary_stat *stat, ttb_error *err);
 

@@ -87,10 +87,7 @@ static int run_case(void *ctx, int i, ttb_error *err) {
     ttb_samples smp = {s->rails.n, s->x, s->rails.rail[side], NULL, 0, 0};
     rc = ttb_instance_attach_samples(in, side ? "zeta_L" : "zeta_R", &smp, err);
   }
-  if (!rc) rc = ttb_instance_update(in, err);
-  if (!rc) rc = ttb_instance_check_inputs(in, 0, in->t_end, err);
-  if (!rc) rc = ttb_instance_equilibrium(in, 0, err);
-  if (!rc)
+  if (!rc) /* update, coverage of the rails, equilibrium: ttb_simulate */
     rc = study_kept_crossing(in, DT, s->cols, NOUT, out_names, s->units, &s->c[i].rec,
                              s->c[i].stat, err);
   ttb_instance_free(in);

@@ -88,7 +88,7 @@ static int run_case(void *ctx, int i, ttb_error *err) {
   int rc;
   values[0] = speed_factor[i / NFIELD] * s->v_cr;
   values[1] = field[i % NFIELD];
-  if (!(in = study_instance(&ttbi_model, names, values, 2, 1, err))) rc = err->status;
+  if (!(in = study_instance(&ttbi_model, names, values, 2, 0, err))) rc = err->status;
   else
     rc = study_kept_crossing(in, DT, s->cols, NOUT, out_names, s->units, &s->c[i].rec,
                              s->c[i].stat, err);

@@ -94,7 +94,6 @@ int main(int argc, char **argv) {
     if ((cols[j] = study_output(h.model, outputs[j], &err)) < 0) rc = -1;
   if (rc || !(in = ttb_instance_new(h.model, &err)) || (rc = ttb_instance_set(in, "v", V, &err)) ||
       (rc = ttb_instance_attach_modes(in, "bridge", modes, shapes, &err)) ||
-      (rc = ttb_instance_update(in, &err)) || (rc = ttb_instance_equilibrium(in, 0.0, &err)) ||
       (rc = study_crossing(in, DT, cols, NCOL, &r, &err)))
     goto close;
   for (i = 0; i < r.rec.nrow; i++) {
