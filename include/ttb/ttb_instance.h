@@ -15,6 +15,7 @@
  *   ttb_instance_equilibrium(in, 0.0, &err);        x0 = static equilibrium
  *   sys = ttb_instance_system(in);                  for ttb_integrate
  *   ...
+ *   (or, from update to the integration, one crossing: ttb_simulate.h)
  *   ttb_instance_free(in);
  *
  * After ttb_instance_update the instance is only read by the model's

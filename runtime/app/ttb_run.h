@@ -42,7 +42,8 @@ void ttb_run_defaults(ttb_run_opts *o);
  * comfort, <name>_comfort.csv (an older one is removed without). Outputs
  * flagged output_relative are recorded as the change from their value at t = 0.
  * Each input profile must cover the positions the model reads it at from
- * t = 0 to the end (ttb_instance_check_inputs). With quasi_static the
+ * t = 0 to the end (ttb_instance_check_inputs). The crossing itself, its end
+ * time and its checks are ttb_simulate's (ttb_simulate.h). With quasi_static the
  * outputs are those of x = [q_s(t), 0], q'' = 0, q_s(t) the static
  * equilibrium g(t, q_s) = 0 at each output time (Newton from the last one).
  */

@@ -189,7 +189,8 @@ int ttb_sweep_attach(const ttb_sweep *s, ttb_instance *in, long i, ttb_error *er
 
 /*
  * Runs point i on instance in (of s->m; its parameters are overwritten) and
- * writes the nstats statistics to stats. A failure names the point. in may be
+ * writes the nstats statistics to stats: one crossing by ttb_simulate (the
+ * end time s->t_end, else the model's duration at the point). A failure names the point. in may be
  * reused for the next point; it is used by one thread at a time.
  */
 int ttb_sweep_point(const ttb_sweep *s, ttb_instance *in, long i, double *stats,
