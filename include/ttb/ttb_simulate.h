@@ -35,7 +35,9 @@ extern "C" {
 /* What ttb_simulate found before integrating, handed to the ready hook. */
 typedef struct ttb_simulate_start {
   double t_end;                     /* the end time of the rule (also in->t_end) */
-  const ttb_integrate_opts *integ;  /* the options of the integration, schedule defaulted */
+  ttb_integrate_opts *integ;        /* the options of the integration, schedule defaulted:
+                                       the ready hook may set its events (which may
+                                       evaluate the updated model) */
   int unstable;                     /* modes with omega^2 < 0 at the initial state */
   double omega2_min;                /* the lowest omega^2 [(rad/s)^2] (0 when not checked) */
 } ttb_simulate_start;
@@ -58,7 +60,8 @@ typedef struct ttb_simulate_opts {
                                fixed step); 0: every step (out_every = 1) */
   long samples;             /* > 0 and integ.out_dt = 0: out_gap = t_end / samples */
   /* Called once all is checked, just before the integration (NULL: none),
-     with the sink's ctx: a recorder sized to the end time, a log line. Its
+     with the sink's ctx: a recorder sized to the end time, an event log, a
+     log line. Its
      non-zero return (err filled) is returned. */
   int (*ready)(void *ctx, const ttb_instance *in, const ttb_simulate_start *s, ttb_error *err);
 } ttb_simulate_opts;

@@ -114,13 +114,14 @@ typedef struct run_state {
 } run_state;
 
 /* ttb_simulate's ready hook: the input profiles and a warning on unstable
-   modes on the log, the recorder sized to the end time, the run's line. */
+   modes on the log, the recorder sized to the end time, the event log (its
+   init evaluates the updated model), the run's line. */
 static int ready(void *ctx, const ttb_instance *in, const ttb_simulate_start *st,
                  ttb_error *err) {
   run_state *rs = ctx;
   const ttb_run_opts *o = rs->o;
   const ttb_model *m = in->model;
-  int i;
+  int i, rc;
   for (i = 0; o->log && i < m->ninput; i++) {
     double first, last;
     long n = ttb_instance_input_range(in, i, &first, &last);
@@ -139,7 +140,10 @@ static int ready(void *ctx, const ttb_instance *in, const ttb_simulate_start *st
             o->quasi_static ? "the static equilibrium at every output time"
             : o->from_rest  ? "from rest"
                             : "from static equilibrium");
-  return ttb_recorder_init(&rs->r, in, NULL, 0, expected_rows(st->t_end, st->integ), err);
+  rc = ttb_recorder_init(&rs->r, in, NULL, 0, expected_rows(st->t_end, st->integ), err);
+  if (rc || (rc = ttb_event_log_init(&rs->events, in, err))) return rc;
+  if (rs->events.n) st->integ->events = &rs->events.events;
+  return 0;
 }
 
 static int record(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
@@ -254,10 +258,9 @@ int ttb_run(const ttb_model *m, const ttb_run_opts *o, ttb_error *err) {
                     m->output_units[cols[m->ny + i]]);
       goto done;
     }
-  if ((rc = prepare(in, o, err)) || (rc = ttb_event_log_init(&rs.events, in, err))) goto done;
+  if ((rc = prepare(in, o, err))) goto done;
   ttb_simulate_defaults(&so);
   so.integ = o->integ;
-  if (rs.events.n) so.integ.events = &rs.events.events;
   so.t_end = o->t_end;
   so.from_rest = o->from_rest;
   so.quasi_static = o->quasi_static;

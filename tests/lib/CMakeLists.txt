@@ -30,7 +30,7 @@ file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"
   WORLD_READ WORLD_EXECUTE)
 set(FAKE_TTBGEN "${CMAKE_CURRENT_BINARY_DIR}/fake_ttbgen.sh")
 
-foreach(area integrate newmark static params csv summary plot figure registry run decimate sweep fileset)
+foreach(area integrate newmark static params csv summary plot figure registry run simulate decimate sweep fileset)
   add_executable(test_runtime_${area} test_${area}.c)
   set_target_properties(test_runtime_${area} PROPERTIES C_EXTENSIONS OFF)
   target_link_libraries(test_runtime_${area} PRIVATE ttb_test_models)
