@@ -15,6 +15,7 @@
  *   ttb_instance_equilibrium(in, 0.0, &err);        x0 = static equilibrium
  *   sys = ttb_instance_system(in);                  for ttb_integrate
  *   ...
+ *   (or, from update to the integration, one crossing: ttb_simulate.h)
  *   ttb_instance_free(in);
  *
  * After ttb_instance_update the instance is only read by the model's
@@ -82,6 +83,8 @@ void ttb_instance_free(ttb_instance *in);
 /* Parameter `name` = value; TTB_EPARAM for an unknown name (suggesting the
    closest) or a value that is not finite. */
 int ttb_instance_set(ttb_instance *in, const char *name, double value, ttb_error *err);
+/* Parameter i (0 .. np-1) = value, with ttb_instance_set's check and message. */
+int ttb_instance_set_index(ttb_instance *in, int i, double value, ttb_error *err);
 /* One override "name=value" (as --set takes it). */
 int ttb_instance_assign(ttb_instance *in, const char *assignment, ttb_error *err);
 /* All np parameters at once. */
