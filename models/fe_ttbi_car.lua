@@ -6,9 +6,9 @@
 -- Vehicle (ttb.vehicle, 24 DOF): car body (bounce r_cy, lateral r_cz, pitch
 -- theta_cz, roll theta_cx), two bogies (the same four), four wheelsets
 -- (bounce, lateral, roll); secondary and primary suspensions at z = +-a,
--- +-d_p; the values of ttb.ttbi_system's ttbi.parameters() (docs/model.md),
--- repeated here without its fit = true marks (a model with a substructure
--- has no fitted parameters). The front wheelset at x_1 = X0 + v t.
+-- +-d_p; the car and speed of the paper's model, ttb.ttbi_system's
+-- ttbi.car_values() (docs/model.md), with no parameter marked for fitting (a
+-- model with a substructure has none). The front wheelset at x_1 = X0 + v t.
 -- Contact (ttb.contact.hertz): per wheel a linearised Hertz spring k_H =
 -- 1.3e9 N/m (models/ttbi.lua) on e_s = (r_wky - s b theta_wkx) - u_s, the
 -- rail top u_s = w_s(x_k, t) + zeta_s(x_k) of rail s = +1 right, -1 left,
@@ -64,6 +64,7 @@
 --
 --   build/bin/ttb run models/fe_ttbi_car.lua --method newmark --dt 1e-3
 local fe = require "ttb.fe_track"
+local ttbi = require "ttb.ttbi_system"
 local vehicle = require "ttb.vehicle"
 local contact = require "ttb.contact"
 
@@ -78,37 +79,10 @@ if CONTACT ~= 0 and CONTACT ~= 1 then fail("argument CONTACT: 0 or 1") end
 local L, l_s = 50, 0.6
 local x_b = APPROACH + L + AFTER
 
-local p = params {
-  -- train (ttbi.parameters(): an ICE-type power car; per single spring or damper)
-  m_c   = { 48000,  "kg",     "car body mass" },
-  I_cx  = { 1.15e5, "kg m^2", "car body roll inertia" },
-  I_cz  = { 2.7e6,  "kg m^2", "car body pitch inertia" },
-  m_b   = { 3200,   "kg",     "bogie mass" },
-  I_bx  = { 3200,   "kg m^2", "bogie roll inertia" },
-  I_bz  = { 7200,   "kg m^2", "bogie pitch inertia" },
-  m_w   = { 2400,   "kg",     "wheelset mass" },
-  I_wx  = { 1200,   "kg m^2", "wheelset roll inertia" },
-  l_b   = { 8.75,   "m",      "half distance between the bogie centres" },
-  l_w   = { 1.25,   "m",      "half wheelbase of a bogie" },
-  a     = { 1.0,    "m",      "half lateral distance of the secondary springs" },
-  d_p   = { 1.0,    "m",      "half lateral distance of the primary springs" },
-  b     = { 0.75,   "m",      "half distance between the wheel-rail contact points" },
-  h_c   = { 0.8,    "m",      "secondary lateral spring below the car body centre" },
-  h_bg  = { 0.3,    "m",      "secondary lateral spring above the bogie centre" },
-  h_w   = { 0.1,    "m",      "primary lateral spring below the bogie centre" },
-  g     = { 9.81,   "m/s^2",  "gravitational acceleration" },
-  k_wy  = { 1.04e6, "N/m",    "primary vertical stiffness" },
-  c_wy  = { 5.0e4,  "N s/m",  "primary vertical damping" },
-  k_wz  = { 3.0e6,  "N/m",    "primary lateral stiffness" },
-  c_wz  = { 0,      "N s/m",  "primary lateral damping" },
-  k_by  = { 4.0e5,  "N/m",    "secondary vertical stiffness" },
-  c_by  = { 6.0e4,  "N s/m",  "secondary vertical damping" },
-  k_bz  = { 4.8e5,  "N/m",    "secondary lateral stiffness" },
-  c_bz  = { 3.0e4,  "N s/m",  "secondary lateral damping" },
-  k_Hz  = { 1.0e7,  "N/m",    "lateral wheelset grounding spring" },
+local spec = ttbi.car_values() -- the paper's car and speed (ttb.ttbi_system)
+for name, value in pairs {
   k_H   = { 1.3e9,  "N/m",    "linearised Hertz contact stiffness per wheel (CONTACT 0)" },
   C_H   = { 9.1075e10, "N/m^1.5", "Hertz contact constant per wheel (CONTACT 1)" },
-  v     = { 7.232,  "m/s",    "train speed (0.1 v_cr, v_cr = 72.32 m/s)" },
   -- track (Zhai, Wang & Lin 2004; per rail seat unless said)
   E_r   = { 2.059e11, "Pa",   "rail Young's modulus" },
   I_r   = { 3.217e-5, "m^4",  "rail second moment of area" },
@@ -130,7 +104,10 @@ local p = params {
   I_bR  = { 0.1774, "m^4",    "right bridge beam second moment of area" },
   I_bL  = { 0.1906, "m^4",    "left bridge beam second moment of area" },
   zeta_b = { 0.02,  "1",      "bridge damping ratio (first mode and 30 Hz)" },
-}
+} do
+  spec[name] = value
+end
+local p = params(spec)
 
 local function f1(I_b) return pi / (2 * L ^ 2) * sqrt(p.E_b * I_b / p.mu_bb) end
 local track = fe.track3d {

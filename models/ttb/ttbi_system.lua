@@ -47,10 +47,12 @@ local contact = require "ttb.contact"
 
 local ttbi = {}
 
--- The reconstructed parameter set shared by both contact variants.
-function ttbi.parameters()
-  return params {
-    -- train (ICE-type power car; per single spring or damper)
+-- The paper's car (an ICE-type power car; per single spring or damper) and
+-- its speed, as a table for params (no parameter marked for fitting): the
+-- paper's model and models/fe_ttbi_car.lua (the car on a finite-element
+-- track) declare the same car.
+function ttbi.car_values()
+  return {
     m_c   = { 48000,  "kg",     "car body mass" },
     I_cx  = { 1.15e5, "kg m^2", "car body roll inertia" },
     I_cz  = { 2.7e6,  "kg m^2", "car body pitch inertia" },
@@ -73,11 +75,19 @@ function ttbi.parameters()
     k_wz  = { 3.0e6,  "N/m",    "primary lateral stiffness" },
     c_wz  = { 0,      "N s/m",  "primary lateral damping" },
     k_by  = { 4.0e5,  "N/m",    "secondary vertical stiffness" },
-    c_by  = { 6.0e4,  "N s/m",  "secondary vertical damping", fit = true },
+    c_by  = { 6.0e4,  "N s/m",  "secondary vertical damping" },
     k_bz  = { 4.8e5,  "N/m",    "secondary lateral stiffness" },
     c_bz  = { 3.0e4,  "N s/m",  "secondary lateral damping" },
     k_Hz  = { 1.0e7,  "N/m",    "lateral wheelset grounding spring" },
     v     = { 7.232,  "m/s",    "train speed (0.1 v_cr, v_cr = 72.32 m/s)" },
+  }
+end
+
+-- The reconstructed parameter set shared by both contact variants.
+function ttbi.parameters()
+  local spec = ttbi.car_values()
+  spec.c_by.fit = true
+  for name, value in pairs {
     -- track (Zhai, Wang & Lin 2004; per rail seat)
     E_r   = { 2.059e11, "Pa",   "rail Young's modulus" },
     I_r   = { 3.217e-5, "m^4",  "rail second moment of area" },
@@ -102,7 +112,10 @@ function ttbi.parameters()
     h_mag = { 0.9,    "m",      "beam thickness in the magnetic stiffness D_b (the paper's h_b)", fit = true },
     nu_b  = { 0.3,    "1",      "bridge Poisson ratio" },
     H_m   = { 0,      "1",      "dimensionless magnetic field intensity" },
-  }
+  } do
+    spec[name] = value
+  end
+  return params(spec)
 end
 
 -- The rail profiles, { [1] = zeta_R, [-1] = zeta_L }, for ttb.contact.
