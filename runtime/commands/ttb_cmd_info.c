@@ -12,12 +12,23 @@ static const char usage[] =
     "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]...\n"
     "  prints the sizes, mass-matrix kind, structural arguments (with the values it\n"
     "  was generated with), coordinates, parameters (with overrides), outputs, inputs\n"
-    "  and reports (quantities of the parameters) of MODEL\n"
+    "  and reports (quantities of the parameters) of MODEL; a run of 50 or more\n"
+    "  coordinates without a meaning (a substructure's DOFs) by its ends\n"
     "  --set NAME=VALUE   override a parameter (repeatable)\n"
     TTB_CLI_ARG_USAGE;
 #define INFO_USAGE "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]..." 
 
 static int nnz(const ttb_sparsity *s) { return s ? s->colind[s->ncol] : -1; }
+
+/* Coordinate i's meaning ("" when none). */
+static const char *descr(const ttb_model *m, int i) {
+  return m->coord_descr && m->coord_descr[i] ? m->coord_descr[i] : "";
+}
+
+/* A run of this many coordinates without a meaning (a finite-element
+   substructure's DOFs, rail_w_0, rail_theta_0, ...) is listed by its first
+   and last three. */
+#define LONG_RUN 50
 
 static void print(const ttb_instance *in, const double *r) {
   const ttb_model *m = in->model;
@@ -34,9 +45,20 @@ static void print(const ttb_instance *in, const double *r) {
   for (i = 0; i < m->narg; i++)
     printf("  %-20s = %-12.17g  %s\n", m->arg_names[i], m->arg_values[i], m->arg_descr[i]);
   printf("coordinates:\n");
-  for (i = 0; i < m->nq; i++)
-    printf("  %-20s [%s]  %s\n", m->coord_names[i], m->coord_units[i],
-           m->coord_descr ? m->coord_descr[i] : "");
+  for (i = 0; i < m->nq; i++) {
+    /* a long run without meanings (a substructure's DOFs): its ends only */
+    int run = 0;
+    while (i + run < m->nq && !*descr(m, i + run)) run++;
+    if (run >= LONG_RUN) {
+      for (k = 0; k < 3; k++) printf("  %-20s [%s]\n", m->coord_names[i + k], m->coord_units[i + k]);
+      printf("  ... %d more ...\n", run - 6);
+      for (k = run - 3; k < run; k++)
+        printf("  %-20s [%s]\n", m->coord_names[i + k], m->coord_units[i + k]);
+      i += run - 1;
+      continue;
+    }
+    printf("  %-20s [%s]  %s\n", m->coord_names[i], m->coord_units[i], descr(m, i));
+  }
   printf("parameters:\n");
   for (i = 0; i < m->np; i++) {
     int fit = 0;
