@@ -84,6 +84,32 @@ std::vector<double> dense_solve(const std::vector<std::vector<double>> &A, std::
   return b;
 }
 
+// "at t = 0.25", where a verification point lies, for messages.
+std::string at_time(double t) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "at t = " << t;
+  return s.str();
+}
+
+// got against want, each entry to rtol of itself plus 1e-6 of the largest;
+// throws naming the entry and where.
+void check_close(const std::string &what, const std::vector<double> &got,
+                 const std::vector<double> &want, double rtol, const std::string &where) {
+  double scale = 0;
+  for (double v : want) scale = std::max(scale, std::fabs(v));
+  for (size_t i = 0; i < got.size(); ++i) {
+    double err = std::fabs(got[i] - want[i]);
+    if (!(err <= rtol * (std::fabs(want[i]) + 1e-6 * scale) + 1e-300)) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "verification failed: " << what << "[" << i << "] " << where << ": emitted " << got[i]
+        << ", reference " << want[i];
+      throw Error(s.str());
+    }
+  }
+}
+
 class Checker {
  public:
   Checker(const Model &m, const Equations &eq, const ttb_model *d);
@@ -99,8 +125,6 @@ class Checker {
   std::vector<double> work(const std::vector<double> &p) const;
   std::vector<double> rhs(double t, const std::vector<double> &x) const;
   std::vector<double> rhs_p(double t, const std::vector<double> &x, const std::vector<double> &p) const;
-  void check_close(const std::string &what, const std::vector<double> &got,
-                   const std::vector<double> &want, double rtol, const std::string &where) const;
   void check_point(double t, const std::vector<double> &x);
   void check_jacobian(const std::string &what, const ttb_sparsity *sp, const std::vector<double> &vals,
                       const std::vector<std::vector<double>> &fd, const std::string &where) const;
@@ -195,21 +219,6 @@ std::vector<double> Checker::rhs_p(double t, const std::vector<double> &x,
   return xd;
 }
 
-void Checker::check_close(const std::string &what, const std::vector<double> &got,
-                          const std::vector<double> &want, double rtol, const std::string &where) const {
-  double scale = 0;
-  for (double v : want) scale = std::max(scale, std::fabs(v));
-  for (size_t i = 0; i < got.size(); ++i) {
-    double err = std::fabs(got[i] - want[i]);
-    if (!(err <= rtol * (std::fabs(want[i]) + 1e-6 * scale) + 1e-300)) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "verification failed: " << what << "[" << i << "] " << where << ": emitted " << got[i]
-        << ", reference " << want[i];
-      throw Error(s.str());
-    }
-  }
-}
 
 // Entry (i, j) of the CSC values against fd[i][j]; zeros outside the pattern.
 void Checker::check_jacobian(const std::string &what, const ttb_sparsity *sp,
@@ -286,10 +295,7 @@ std::vector<std::vector<double>> Checker::differences(
 }
 
 void Checker::check_point(double t, const std::vector<double> &x) {
-  std::ostringstream where_s;
-  where_s.precision(6);
-  where_s << "at t = " << t;
-  std::string where = where_s.str();
+  std::string where = at_time(t);
   exmap at;
   for (size_t i = 0; i < m_.params.size(); ++i) at[m_.params[i].sym] = numeric(p_[i]);
   at[m_.t] = numeric(t);
@@ -564,19 +570,6 @@ class SubsChecker {
       throw Error("verification: static_residual failed");
     return g;
   }
-  static void close(const std::string &what, const std::vector<double> &got,
-                    const std::vector<double> &want, double rtol, double t) {
-    double scale = 0;
-    for (double v : want) scale = std::max(scale, std::fabs(v));
-    for (size_t i = 0; i < got.size(); ++i)
-      if (!(std::fabs(got[i] - want[i]) <= rtol * (std::fabs(want[i]) + 1e-6 * scale) + 1e-300)) {
-        std::ostringstream s;
-        s.precision(17);
-        s << "verification failed: " << what << "[" << i << "] at t = " << t << ": emitted "
-          << got[i] << ", reference " << want[i];
-        throw Error(s.str());
-      }
-  }
   // Column j of a CSC matrix against central differences of f at z.
   void check_column(const std::string &what, const ttb_sparsity *sp, const std::vector<double> &vals,
                     int j, std::vector<double> z,
@@ -599,7 +592,7 @@ class SubsChecker {
       if (err <= 1e-5 * std::fabs(fd) + 1e-7 * cmax + 1e-9 * big / h) continue;
       std::ostringstream s;
       s.precision(10);
-      s << "verification failed: " << what << " (" << i << ", " << j << ") at t = " << t
+      s << "verification failed: " << what << " (" << i << ", " << j << ") " << at_time(t)
         << ": emitted " << col[i] << ", finite differences " << fd;
       throw Error(s.str());
     }
@@ -607,12 +600,12 @@ class SubsChecker {
   void check_point(double t, const std::vector<double> &x, std::mt19937_64 &rng) {
     exmap at;
     std::vector<double> want = reference(t, x, at), xd = rhs(t, x);
-    close("rhs", xd, want, 1e-9, t);
+    check_close("rhs", xd, want, 1e-9, at_time(t));
     std::vector<double> y(std::max(1, d_->ny)), y_ref;
     d_->outputs(t, x.data(), want.data(), p_.data(), w_, y.data());
     for (const Output &o : m_.outputs) y_ref.push_back(value_of(o.value, at));
     y.resize(d_->ny);
-    close("outputs", y, y_ref, 1e-9, t);
+    check_close("outputs", y, y_ref, 1e-9, at_time(t));
 
     // static residual: the core's g and the forces at rest on the substructures
     std::vector<double> q(x.begin(), x.begin() + nq_), qz(nx_, 0.0);
@@ -630,7 +623,7 @@ class SubsChecker {
       ttb_sub_spread(subs_[pt.sub], pt.line, pt.order, pos[k], value_of(eq_.lamS[k], rest), r.data());
       for (size_t i = 0; i < r.size(); ++i) gref[at_[pt.sub] + i] -= r[i];
     }
-    close("static_residual", residual(t, q), gref, 1e-9, t);
+    check_close("static_residual", residual(t, q), gref, 1e-9, at_time(t));
 
     // Jacobians over the core's columns, the DOFs under the points, and a sample
     std::set<int> cols;
