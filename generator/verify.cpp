@@ -673,7 +673,7 @@ Verified verify_model(const Model &m, const Equations &eq, const VerifyOptions &
   std::string kernels;
   if (!m.subs.empty()) {
     char path[4096];
-    ttb_kernels_path(path, sizeof path);
+    ttb_kernels_path(nullptr, path, sizeof path);
     kernels = path;
   }
   compile_shared(opt.c_file, opt.so_file, opt.include_dir, kernels);

@@ -164,13 +164,11 @@ int ttb_model_hash_args(const char *file, const char *libdir, const char *gen,
   if (getenv("TTB_PATH")) hash_text(&h, getenv("TTB_PATH"));
   ttb_hash_file(&h, gen); /* a rebuilt generator invalidates the cache; a missing one shows later */
   {
-    /* the kernels the generator links into a model with substructures: its
-       lib/ beside its bin/ (ttb_kernels_path); absent, nothing is hashed and
-       such a model fails to build */
+    /* the kernels the generator links into a model with substructures
+       (ttb_kernels_path); absent or unknown, nothing is hashed and such a
+       model fails to build */
     char kernels[TTB_PATH_MAX];
-    const char *slash = strrchr(gen, '/');
-    if (slash && ttb_pathf(kernels, "%.*s/../lib/libttb_kernels.a", (int)(slash - gen), gen) == 0)
-      ttb_hash_file(&h, kernels);
+    if (ttb_kernels_path(gen, kernels, sizeof kernels) == 0) ttb_hash_file(&h, kernels);
   }
   hash_compiler(&h);
   for (i = 0; i < (size_t)nargs; i++) { /* another value is another entry */

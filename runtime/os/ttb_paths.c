@@ -43,31 +43,34 @@ void ttb_generator_path(char *buf, size_t size) {
   snprintf(buf, size, "ttbgen");
 }
 
+/* rel ("include/ttb", "lib/libttb_kernels.a") in the tree of program's bin/
+   folder (NULL: this program's) into buf: 0; the bare rel and -1 when that
+   folder is not known (a program found on PATH). */
+static int beside_bin(const char *program, const char *rel, char *buf, size_t size) {
+  char dir[4096];
+  const char *slash = program ? strrchr(program, '/') : NULL;
+  if (program && slash)
+    snprintf(dir, sizeof dir, "%.*s", (int)(slash - program), program);
+  if ((program && !slash) || (!program && ttb_program_dir(dir, sizeof dir) != 0)) {
+    snprintf(buf, size, "%s", rel);
+    return -1;
+  }
+  snprintf(buf, size, "%s/../%s", dir, rel);
+  return 0;
+}
+
 void ttb_library_path(char *buf, size_t size) {
   const char *env = getenv("TTB_LIB");
-  char dir[4096];
   if (env && *env)
     snprintf(buf, size, "%s", env);
-  else if (ttb_program_dir(dir, sizeof dir) == 0)
-    snprintf(buf, size, "%s/../share/ttb/models", dir);
   else
-    snprintf(buf, size, "share/ttb/models");
+    beside_bin(NULL, "share/ttb/models", buf, size);
 }
 
-void ttb_include_path(char *buf, size_t size) {
-  char dir[4096];
-  if (ttb_program_dir(dir, sizeof dir) == 0)
-    snprintf(buf, size, "%s/../include/ttb", dir);
-  else
-    snprintf(buf, size, "include/ttb");
-}
+void ttb_include_path(char *buf, size_t size) { beside_bin(NULL, "include/ttb", buf, size); }
 
-void ttb_kernels_path(char *buf, size_t size) {
-  char dir[4096];
-  if (ttb_program_dir(dir, sizeof dir) == 0)
-    snprintf(buf, size, "%s/../lib/libttb_kernels.a", dir);
-  else
-    snprintf(buf, size, "lib/libttb_kernels.a");
+int ttb_kernels_path(const char *program, char *buf, size_t size) {
+  return beside_bin(program, "lib/libttb_kernels.a", buf, size);
 }
 
 int ttb_find_program(const char *prog, char *found) {

@@ -42,9 +42,11 @@ void ttb_library_path(char *buf, size_t size);
 
 /* The headers generated code includes: <program dir>/../include/ttb. */
 void ttb_include_path(char *buf, size_t size);
-/* The kernels a model with substructures links into its shared object
-   (lib/libttb_kernels.a beside bin/, runtime/lib/CMakeLists.txt). */
-void ttb_kernels_path(char *buf, size_t size);
+/* The kernels the generator `program` (NULL: this program) links into the
+   shared object of a model with substructures: lib/libttb_kernels.a of the
+   tree of its bin/ (runtime/lib/CMakeLists.txt). 0, or -1 (buf the bare
+   relative path) when program's folder is not known (found on PATH). */
+int ttb_kernels_path(const char *program, char *buf, size_t size);
 
 /* Whether prog (a path, or a name looked up on the PATH) is executable:
    1 with its path in found (TTB_PATH_MAX bytes), else 0. */
