@@ -55,6 +55,36 @@ local function need(t, key, what)
   return t[key]
 end
 
+-- A deck's properties from t = { EI, mu, damping, k, c } (`what` names it).
+local function deck_props(t, what)
+  local a, b = fe.rayleigh(t.damping)
+  return { EI = need(t, "EI", what), mu = need(t, "mu", what), a = a, b = b, k_d = t.k, c_d = t.c }
+end
+
+-- The substructure table of a track of kind `kind` ("track", "track2"): its
+-- layout and the properties of rail, pads, sleepers, ballast and subgrade,
+-- the decks' properties given (one table a deck line).
+local function track_table(opts, kind, decks_props)
+  local rail, pad = need(opts, "rail", "the track"), need(opts, "pad", "the track")
+  local sleeper, ballast = need(opts, "sleeper", "the track"), need(opts, "ballast", "the track")
+  local subgrade = opts.subgrade or {}
+  local ra, rb = fe.rayleigh(rail.damping)
+  local decks = {}
+  for j, br in ipairs(opts.bridges or {}) do
+    decks[j] = { from = br.from, to = br.to, inner = br.inner, layout = br.layout }
+  end
+  return {
+    name = opts.name, kind = kind, x_a = opts.from, x_b = opts.to, l_s = opts.l_s,
+    sleeper_offset = opts.sleeper_offset or opts.l_s / 2, rail_per_bay = opts.rail_per_bay,
+    ends = opts.ends, decks = decks,
+    props = { g = opts.g, EI = need(rail, "EI", "the rail"), mu = need(rail, "mu", "the rail"),
+              a = ra, b = rb, k_p = need(pad, "k", "the pad"), c_p = pad.c,
+              m_s = need(sleeper, "m", "the sleeper"), k_b = need(ballast, "k", "the ballast"),
+              c_b = ballast.c, m_b = ballast.m, k_f = subgrade.k, c_f = subgrade.c,
+              k_w = ballast.k_w, c_w = ballast.c_w, deck = decks_props },
+  }
+end
+
 -- opts: name, from, to, l_s, sleeper_offset (l_s / 2), rail_per_bay (2),
 --   ends ("free" | "pinned" | "fixed"), g (0: no weight),
 --   rail = { EI, mu, damping = { f1, f2, zeta } or { a, b } },
@@ -63,30 +93,12 @@ end
 --   bridges = { { from, to, inner = { .. }, layout = "bed" | "spring" | "lumped",
 --                 EI, mu, damping, k, c (ballast to deck: "bed") }, ... }.
 function fe.track(opts)
-  local rail, pad = need(opts, "rail", "the track"), need(opts, "pad", "the track")
-  local sleeper, ballast = need(opts, "sleeper", "the track"), need(opts, "ballast", "the track")
-  local subgrade = opts.subgrade or {}
-  local ra, rb = fe.rayleigh(rail.damping)
-  local decks, deck_props = {}, {}
-  for j, br in ipairs(opts.bridges or {}) do
-    decks[j] = { from = br.from, to = br.to, inner = br.inner, layout = br.layout }
-    local a, b = fe.rayleigh(br.damping)
-    deck_props[j] = { EI = need(br, "EI", "bridge " .. j), mu = need(br, "mu", "bridge " .. j),
-                      a = a, b = b, k_d = br.k, c_d = br.c }
-  end
-  local s = substructure {
-    name = opts.name, kind = "track", x_a = opts.from, x_b = opts.to, l_s = opts.l_s,
-    sleeper_offset = opts.sleeper_offset or opts.l_s / 2, rail_per_bay = opts.rail_per_bay,
-    ends = opts.ends, decks = decks,
-    props = { g = opts.g, EI = need(rail, "EI", "the rail"), mu = need(rail, "mu", "the rail"),
-              a = ra, b = rb, k_p = need(pad, "k", "the pad"), c_p = pad.c,
-              m_s = need(sleeper, "m", "the sleeper"), k_b = need(ballast, "k", "the ballast"),
-              c_b = ballast.c, m_b = ballast.m, k_f = subgrade.k, c_f = subgrade.c,
-              k_w = ballast.k_w, c_w = ballast.c_w, deck = deck_props },
-  }
+  local props = {}
+  for j, br in ipairs(opts.bridges or {}) do props[j] = deck_props(br, "bridge " .. j) end
+  local s = substructure(track_table(opts, "track", props))
   local track = line(s, 0)
   track.decks = {}
-  for j = 1, #decks do track.decks[j] = line(s, j) end
+  for j = 1, #(opts.bridges or {}) do track.decks[j] = line(s, j) end
   function track:deck(j) return self.decks[j] end
   return track
 end
@@ -109,40 +121,22 @@ end
 -- bridges.
 -- opts: fe.track's, and b_r, b_b, sleeper = { m, I }.
 function fe.track3d(opts)
-  local rail, pad = need(opts, "rail", "the track"), need(opts, "pad", "the track")
-  local sleeper, ballast = need(opts, "sleeper", "the track"), need(opts, "ballast", "the track")
-  local subgrade = opts.subgrade or {}
-  local ra, rb = fe.rayleigh(rail.damping)
-  local decks, deck_props = {}, {}
+  local props = {}
   for j, br in ipairs(opts.bridges or {}) do
-    decks[j] = { from = br.from, to = br.to, inner = br.inner, layout = br.layout }
     for i, side in ipairs { "right", "left" } do
-      local own = br[side] or {}
-      local function get(key)
-        if own[key] ~= nil then return own[key] end
-        return br[key]
+      local own, t = br[side] or {}, {}
+      for _, key in ipairs { "EI", "mu", "damping", "k", "c" } do
+        if own[key] ~= nil then t[key] = own[key] else t[key] = br[key] end
       end
-      local what = "bridge " .. j .. " (" .. side .. ")"
-      local a, b = fe.rayleigh(get("damping"))
-      local d = { EI = get("EI"), mu = get("mu"), a = a, b = b, k_d = get("k"), c_d = get("c") }
-      if d.EI == nil then fail("fe_track: " .. what .. " needs EI") end
-      if d.mu == nil then fail("fe_track: " .. what .. " needs mu") end
-      deck_props[2 * (j - 1) + i] = d
+      props[2 * (j - 1) + i] = deck_props(t, "bridge " .. j .. " (" .. side .. ")")
     end
   end
-  local s = substructure {
-    name = opts.name, kind = "track2", x_a = opts.from, x_b = opts.to, l_s = opts.l_s,
-    sleeper_offset = opts.sleeper_offset or opts.l_s / 2, rail_per_bay = opts.rail_per_bay,
-    ends = opts.ends, decks = decks, b_r = need(opts, "b_r", "the track"), b_b = opts.b_b,
-    props = { g = opts.g, EI = need(rail, "EI", "the rail"), mu = need(rail, "mu", "the rail"),
-              a = ra, b = rb, k_p = need(pad, "k", "the pad"), c_p = pad.c,
-              m_s = need(sleeper, "m", "the sleeper"), I_s = need(sleeper, "I", "the sleeper"),
-              k_b = need(ballast, "k", "the ballast"),
-              c_b = ballast.c, m_b = ballast.m, k_f = subgrade.k, c_f = subgrade.c,
-              k_w = ballast.k_w, c_w = ballast.c_w, deck = deck_props },
-  }
+  local spec = track_table(opts, "track2", props)
+  spec.b_r, spec.b_b = need(opts, "b_r", "the track"), opts.b_b
+  spec.props.I_s = need(need(opts, "sleeper", "the track"), "I", "the sleeper")
+  local s = substructure(spec)
   local track = { rails = { [1] = line(s, 0), [-1] = line(s, 1) }, decks = {} }
-  for j = 1, #decks do
+  for j = 1, #(opts.bridges or {}) do
     track.decks[j] = { [1] = line(s, 2 + 2 * (j - 1)), [-1] = line(s, 3 + 2 * (j - 1)) }
   end
   local function side(sd)
