@@ -193,24 +193,35 @@ static int alloc_dofs(ttb_sub *sub, long ndof, int nlink, int npoint) {
   return sub->dof_kind && sub->dof_line && sub->dof_index && sub->link && sub->point ? 0 : -1;
 }
 
+/* What both tracks (TRACK, TRACK2) lay out first: the sleepers (sl: their
+   positions and decks, room for their DOFs; not sl->ballast) and the rail's
+   nodes in line 0, with *held_w and *held_th, room for a line's held flags
+   (rail() fills line 0's). sl and the two arrays are the caller's to free. */
+static int sleepers_and_rail(ttb_sub *sub, const ttb_sub_spec *s, sleepers *sl, char **held_w,
+                             char **held_th) {
+  int maxnode;
+  sl->n = ttb_sub_sleepers(s, NULL);
+  sl->p = malloc(sizeof *sl->p * (size_t)sl->n);
+  sl->rail_node = malloc(sizeof(int) * (size_t)sl->n), sl->deck = malloc(sizeof(int) * (size_t)sl->n);
+  sl->deck_node = malloc(sizeof(int) * (size_t)sl->n), sl->dof = malloc(sizeof(int) * (size_t)sl->n);
+  if (!sl->p || !sl->rail_node || !sl->deck || !sl->deck_node || !sl->dof) return -1;
+  ttb_sub_sleepers(s, sl->p);
+  sleeper_decks(s, sl);
+  maxnode = 1 + ttb_sub_piece(s, sl->p[0] - s->x_a) + (sl->n - 1) * s->rail_per_bay +
+            ttb_sub_piece(s, s->x_b - sl->p[sl->n - 1]);
+  if (maxnode < sl->n + TTB_SUB_MAX_INNER + 2) maxnode = sl->n + TTB_SUB_MAX_INNER + 2;
+  *held_w = malloc((size_t)maxnode), *held_th = malloc((size_t)maxnode);
+  return !*held_w || !*held_th || rail(sub, s, sl, *held_w, *held_th) ? -1 : 0;
+}
+
 static int build_track(ttb_sub *sub, const ttb_sub_spec *s) {
   sleepers sl = {0};
   char *held_w = NULL, *held_th = NULL;
   long cap;
-  int j, k, rc = -1, maxnode;
-  sl.n = ttb_sub_sleepers(s, NULL);
-  sl.p = malloc(sizeof *sl.p * (size_t)sl.n);
-  sl.rail_node = malloc(sizeof(int) * (size_t)sl.n), sl.deck = malloc(sizeof(int) * (size_t)sl.n);
-  sl.deck_node = malloc(sizeof(int) * (size_t)sl.n), sl.dof = malloc(sizeof(int) * (size_t)sl.n);
-  sl.ballast = malloc(sizeof(int) * (size_t)sl.n);
-  if (!sl.p || !sl.rail_node || !sl.deck || !sl.deck_node || !sl.dof || !sl.ballast) goto done;
-  ttb_sub_sleepers(s, sl.p);
-  sleeper_decks(s, &sl);
-  maxnode = 1 + ttb_sub_piece(s, sl.p[0] - s->x_a) + (sl.n - 1) * s->rail_per_bay +
-            ttb_sub_piece(s, s->x_b - sl.p[sl.n - 1]);
-  if (maxnode < sl.n + TTB_SUB_MAX_INNER + 2) maxnode = sl.n + TTB_SUB_MAX_INNER + 2;
-  held_w = malloc((size_t)maxnode), held_th = malloc((size_t)maxnode);
-  if (!held_w || !held_th || rail(sub, s, &sl, held_w, held_th)) goto done;
+  int j, k, rc = -1;
+  if (sleepers_and_rail(sub, s, &sl, &held_w, &held_th) ||
+      !(sl.ballast = malloc(sizeof(int) * (size_t)sl.n)))
+    goto done;
   sub->nlines = 1 + s->ndeck;
   cap = 2L * sub->line[0].nnode + 2L * sl.n;
   for (k = 0; k < s->ndeck; k++) cap += 2L * (sl.n + s->deck[k].ninner + 2);
@@ -285,21 +296,10 @@ static int build_track2(ttb_sub *sub, const ttb_sub_spec *s) {
   char *held_w = NULL, *held_th = NULL;
   int *roll = NULL, *ballast = NULL;
   long cap;
-  int j, k, side, rc = -1, maxnode;
-  sl.n = ttb_sub_sleepers(s, NULL);
-  sl.p = malloc(sizeof *sl.p * (size_t)sl.n);
-  sl.rail_node = malloc(sizeof(int) * (size_t)sl.n), sl.deck = malloc(sizeof(int) * (size_t)sl.n);
-  sl.deck_node = malloc(sizeof(int) * (size_t)sl.n), sl.dof = malloc(sizeof(int) * (size_t)sl.n);
+  int j, k, side, rc = -1;
+  if (sleepers_and_rail(sub, s, &sl, &held_w, &held_th) || copy_line(sub, 0, 1)) goto done;
   roll = malloc(sizeof(int) * (size_t)sl.n), ballast = malloc(sizeof(int) * 2 * (size_t)sl.n);
-  if (!sl.p || !sl.rail_node || !sl.deck || !sl.deck_node || !sl.dof || !roll || !ballast)
-    goto done;
-  ttb_sub_sleepers(s, sl.p);
-  sleeper_decks(s, &sl);
-  maxnode = 1 + ttb_sub_piece(s, sl.p[0] - s->x_a) + (sl.n - 1) * s->rail_per_bay +
-            ttb_sub_piece(s, s->x_b - sl.p[sl.n - 1]);
-  if (maxnode < sl.n + TTB_SUB_MAX_INNER + 2) maxnode = sl.n + TTB_SUB_MAX_INNER + 2;
-  held_w = malloc((size_t)maxnode), held_th = malloc((size_t)maxnode);
-  if (!held_w || !held_th || rail(sub, s, &sl, held_w, held_th) || copy_line(sub, 0, 1)) goto done;
+  if (!roll || !ballast) goto done;
   sub->nlines = 2 + 2 * s->ndeck;
   cap = 4L * sub->line[0].nnode + 4L * sl.n;
   for (k = 0; k < s->ndeck; k++) cap += 4L * (sl.n + s->deck[k].ninner + 2);
