@@ -386,12 +386,92 @@ int ttb_subsys_rhs(const ttb_subsys *s, double t, const double *x, const double 
   return 0;
 }
 
+/* Where the core's derivatives go in a whole Jacobian: jac_x's (the core's
+   2 ng state columns first) or the stiffness's (its ng; only points of
+   torder 0 have columns there, the model being at rest). */
+typedef struct whole {
+  const ttb_subsys *s;
+  const ttb_sparsity *pattern; /* the whole one */
+  int nstate;                  /* the core's columns before its field points */
+  int statics;                 /* the stiffness */
+  const double *pos;           /* the points' positions */
+} whole;
+
+/* Point k's shape at its position (0 DOFs when the whole has no column of
+   it: a rate or an acceleration in the stiffness). */
+static int point_shape(const whole *h, int k, int dof[4], double N[4]) {
+  const ttb_subsys_point *pt = &h->s->points[k];
+  if (h->statics && pt->torder != 0) return 0;
+  return ttb_sub_shape(h->s->built->sub[pt->sub], pt->line, pt->order, h->pos[k], dof, N);
+}
+
+/* J += the core's derivatives vals (pattern cp, rows and state columns the
+   core's): a state column as it is, a field point's spread over the DOFs of
+   the element under the point. */
+static void add_core(const whole *h, const ttb_sparsity *cp, const double *vals, double *J) {
+  const int *col = h->pattern->colind, *row = h->pattern->row;
+  int dof[4];
+  double N[4];
+  for (int c = 0; c < cp->ncol; ++c)
+    for (int e = cp->colind[c]; e < cp->colind[c + 1]; ++e) {
+      int r = full_col(h->s, cp->row[e]);
+      if (c < h->nstate) {
+        J[find(col, row, full_col(h->s, c), r)] += vals[e];
+        continue;
+      }
+      const ttb_subsys_point *pt = &h->s->points[c - h->nstate];
+      int nd = point_shape(h, c - h->nstate, dof, N);
+      for (int i = 0; i < nd; ++i)
+        if (dof[i] >= 0) J[find(col, row, point_col(h->s, pt, dof[i]), r)] += vals[e] * N[i];
+    }
+}
+
+/* J += the point forces' derivatives: dl, dense nz x the core's columns
+   (its structural non-zeros in lp), spread over the rows row_at + the DOFs
+   under each point, each times Minv there (jac_x: accelerations; minv set)
+   or -1 (the stiffness, whose residual is K u - f_g - N lam). A force that
+   depends on a field point lands only where the substructure's own pattern
+   couples the two (the same element). */
+static void add_forces(const whole *h, const ttb_sparsity *lp, const double *dl, int row_at,
+                       const double *w, int minv_rows, double *J) {
+  const ttb_subsys *s = h->s;
+  const int *col = h->pattern->colind, *row = h->pattern->row, nz = s->nz;
+  int dof[4], dof2[4];
+  double N[4], N2[4];
+  for (int c = 0; c < lp->ncol; ++c)
+    for (int e = lp->colind[c]; e < lp->colind[c + 1]; ++e) {
+      int k = lp->row[e];
+      double d = dl[k + (size_t)c * (size_t)nz];
+      if (d == 0) continue;
+      const ttb_subsys_point *pt = &s->points[k];
+      const double *minv = minv_rows ? sub_w(s, w, pt->sub, TTB_SUB_MINV) : NULL;
+      int at = s->built->at[pt->sub];
+      int nd = ttb_sub_shape(s->built->sub[pt->sub], pt->line, pt->order, h->pos[k], dof, N);
+      const ttb_subsys_point *p2 = c >= h->nstate ? &s->points[c - h->nstate] : NULL;
+      int nd2 = p2 && p2->sub == pt->sub ? point_shape(h, c - h->nstate, dof2, N2) : 0;
+      for (int i = 0; i < nd; ++i) {
+        if (dof[i] < 0) continue;
+        int r = row_at + at + dof[i];
+        double coef = minv ? minv[dof[i]] * N[i] * d : -(N[i] * d);
+        if (!p2) {
+          J[find(col, row, full_col(s, c), r)] += coef;
+          continue;
+        }
+        for (int j = 0; j < nd2; ++j) {
+          if (dof2[j] < 0) continue;
+          long at2 = find(col, row, point_col(s, p2, dof2[j]), r);
+          if (at2 >= 0) J[at2] += coef * N2[j];
+        }
+      }
+    }
+}
+
 int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const double *p,
                      const double *w, double *xdot, double *jac) {
   if (!s->built) return -1;
   int ng = s->ng, nz = s->nz, nq = s->nq, nc = 2 * ng + nz;
   const ttb_sparsity *cj = s->core_jac, *lj = s->lam_jac;
-  const int *col = s->jac->colind, *row = s->jac->row;
+  const int *col = s->jac->colind;
   double xc[nc + 1], xcd[2 * ng + 1], lam[nz + 1], pos[nz + 1];
   double jc[cj->colind[cj->ncol] + 1], dl[nz * nc + 1]; /* the core's: small */
   int rc = core_state(s, t, x, NULL, p, w, xc, pos);
@@ -402,20 +482,8 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
     sub_rates(s, x, w, lam, pos, xdot);
   }
   memset(jac, 0, sizeof(double) * (size_t)col[2 * nq]);
-  int dof[4], dof2[4];
-  double N[4], N2[4];
-  for (int c = 0; c < cj->ncol; ++c)
-    for (int e = cj->colind[c]; e < cj->colind[c + 1]; ++e) {
-      int r = full_col(s, cj->row[e]);
-      if (c < 2 * ng) {
-        jac[find(col, row, full_col(s, c), r)] += jc[e];
-        continue;
-      }
-      const ttb_subsys_point *pt = &s->points[c - 2 * ng];
-      int nd = ttb_sub_shape(s->built->sub[pt->sub], pt->line, pt->order, pos[c - 2 * ng], dof, N);
-      for (int i = 0; i < nd; ++i)
-        if (dof[i] >= 0) jac[find(col, row, point_col(s, pt, dof[i]), r)] += jc[e] * N[i];
-    }
+  whole h = {s, s->jac, 2 * ng, 0, pos};
+  add_core(&h, cj, jc, jac);
   for (int k = 0; k < s->nsub; ++k) {
     const ttb_sub *sub = s->built->sub[k];
     const ttb_sparsity *kp = ttb_sub_pattern(sub);
@@ -429,37 +497,7 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
       }
     }
   }
-  for (int c = 0; c < nc; ++c)
-    for (int e = lj->colind[c]; e < lj->colind[c + 1]; ++e) {
-      int k = lj->row[e];
-      double d = dl[k + (size_t)c * (size_t)nz];
-      if (d == 0) continue;
-      const ttb_subsys_point *pt = &s->points[k];
-      const ttb_sub *sub = s->built->sub[pt->sub];
-      const double *minv = sub_w(s, w, pt->sub, TTB_SUB_MINV);
-      int at = s->built->at[pt->sub];
-      int nd = ttb_sub_shape(sub, pt->line, pt->order, pos[k], dof, N);
-      const ttb_subsys_point *p2 = c >= 2 * ng ? &s->points[c - 2 * ng] : NULL;
-      int nd2 = 0;
-      if (p2 && p2->sub == pt->sub)
-        nd2 = ttb_sub_shape(sub, p2->line, p2->order, pos[c - 2 * ng], dof2, N2);
-      for (int i = 0; i < nd; ++i) {
-        if (dof[i] < 0) continue;
-        int r = nq + at + dof[i];
-        double coef = minv[dof[i]] * N[i] * d;
-        if (!p2) {
-          jac[find(col, row, full_col(s, c), r)] += coef;
-          continue;
-        }
-        /* a point force that depends on a field point: only where the
-           substructure's own pattern couples the two (the same element) */
-        for (int j = 0; j < nd2; ++j) {
-          if (dof2[j] < 0) continue;
-          long at2 = find(col, row, point_col(s, p2, dof2[j]), r);
-          if (at2 >= 0) jac[at2] += coef * N2[j];
-        }
-      }
-    }
+  add_forces(&h, lj, dl, nq, w, 1, jac);
   return 0;
 }
 
@@ -518,71 +556,30 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   /* core_static reads z from q[2 ng ..]: qc is laid out so */
   if (!rc) rc = s->core_static(t, qc, p, w, gc, kc, lam, dl);
   if (rc) return rc;
-  int dof[4], dof2[4];
-  double N[4], N2[4];
   if (g) {
     memcpy(g, gc, sizeof(double) * (size_t)ng);
     for (int k = 0; k < s->nsub; ++k) {
       int at = s->built->at[k];
       ttb_sub_static(s->built->sub[k], w + s->built->wat[k], q + at, NULL, g + at);
     }
-    for (int k = 0; k < nz; ++k) {
+    for (int k = 0; k < nz; ++k) { /* g -= N lam_S */
       const ttb_subsys_point *pt = &s->points[k];
-      if (lam[k] == 0) continue;
-      int nd = ttb_sub_shape(s->built->sub[pt->sub], pt->line, pt->order, pos[k], dof, N);
-      for (int i = 0; i < nd; ++i)
-        if (dof[i] >= 0) g[s->built->at[pt->sub] + dof[i]] -= N[i] * lam[k];
+      if (lam[k] != 0)
+        ttb_sub_spread(s->built->sub[pt->sub], pt->line, pt->order, pos[k], -lam[k],
+                       g + s->built->at[pt->sub]);
     }
   }
   if (K) {
-    const int *col = s->stiff->colind, *row = s->stiff->row;
-    memset(K, 0, sizeof(double) * (size_t)col[nq]);
-    for (int c = 0; c < cs->ncol; ++c)
-      for (int e = cs->colind[c]; e < cs->colind[c + 1]; ++e) {
-        int r = cs->row[e];
-        if (c < ng) {
-          K[find(col, row, c, r)] += kc[e];
-          continue;
-        }
-        const ttb_subsys_point *pt = &s->points[c - ng];
-        if (pt->torder) continue;
-        int nd = ttb_sub_shape(s->built->sub[pt->sub], pt->line, pt->order, pos[c - ng], dof, N);
-        for (int i = 0; i < nd; ++i)
-          if (dof[i] >= 0) K[find(col, row, s->built->at[pt->sub] + dof[i], r)] += kc[e] * N[i];
-      }
+    whole h = {s, s->stiff, ng, 1, pos};
+    memset(K, 0, sizeof(double) * (size_t)s->stiff->colind[nq]);
+    add_core(&h, cs, kc, K);
     for (int k = 0; k < s->nsub; ++k) {
       const ttb_sparsity *kp = ttb_sub_pattern(s->built->sub[k]);
       const double *kv = sub_w(s, w, k, TTB_SUB_K);
       const long *sm = s->built->smap[k];
       for (int e = 0; e < kp->colind[kp->ncol]; ++e) K[sm[e]] += kv[e];
     }
-    for (int c = 0; c < nc; ++c)
-      for (int e = ls->colind[c]; e < ls->colind[c + 1]; ++e) {
-        int k = ls->row[e];
-        double d = dl[k + (size_t)c * (size_t)nz];
-        if (d == 0) continue;
-        const ttb_subsys_point *pt = &s->points[k];
-        const ttb_sub *sub = s->built->sub[pt->sub];
-        int at = s->built->at[pt->sub];
-        int nd = ttb_sub_shape(sub, pt->line, pt->order, pos[k], dof, N);
-        const ttb_subsys_point *p2 = c >= ng ? &s->points[c - ng] : NULL;
-        int nd2 = 0;
-        if (p2 && p2->sub == pt->sub && p2->torder == 0)
-          nd2 = ttb_sub_shape(sub, p2->line, p2->order, pos[c - ng], dof2, N2);
-        for (int i = 0; i < nd; ++i) {
-          if (dof[i] < 0) continue;
-          int r = at + dof[i];
-          if (!p2) {
-            K[find(col, row, c, r)] -= N[i] * d;
-            continue;
-          }
-          for (int j = 0; j < nd2; ++j) {
-            if (dof2[j] < 0) continue;
-            long at2 = find(col, row, at + dof2[j], r);
-            if (at2 >= 0) K[at2] -= N[i] * d * N2[j];
-          }
-        }
-      }
+    add_forces(&h, ls, dl, 0, w, 0, K);
   }
   return 0;
 }
