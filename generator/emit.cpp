@@ -308,13 +308,7 @@ class Emitter {
   }
   long total_nwork() const {
     long n = work_->end();
-    for (const Substructure &sb : m_.subs) {
-      ttb_error err{};
-      ttb_sub *sub = ttb_sub_new(&sb.spec, &err);
-      if (!sub) throw Error(sb.where + ": " + err.msg);
-      n += ttb_sub_nwork(sub);
-      ttb_sub_free(sub);
-    }
+    for (const Substructure &sb : m_.subs) n += sb.nwork;
     return n;
   }
   std::string rename_core(const std::string &code, const std::string &fn) const {

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstring>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -798,10 +799,10 @@ int l_substructure(lua_State *L) {
     sp.ninner = layout_list(L, 1, "inner", sp.inner, TTB_SUB_MAX_INNER, what);
   }
   ttb_error err{};
-  ttb_sub *built = ttb_sub_new(&sp, &err);
+  std::unique_ptr<ttb_sub, void (*)(ttb_sub *)> built(ttb_sub_new(&sp, &err), ttb_sub_free);
   if (!built) fail(L, what + ": " + err.msg);
-  sub.ndof = ttb_sub_ndof(built);
-  ttb_sub_free(built);
+  sub.ndof = ttb_sub_ndof(built.get());
+  sub.nwork = ttb_sub_nwork(built.get());
 
   // props, in the order of ttb_sub_props
   lua_getfield(L, 1, "props");
@@ -860,10 +861,8 @@ int l_substructure(lua_State *L) {
       ex e = sub.props[j].subs(defaults, subs_options::no_pattern).evalf();
       v[j] = is_a<numeric>(e) && ex_to<numeric>(e).is_real() ? ex_to<numeric>(e).to_double() : NAN;
     }
-    ttb_sub *chk = ttb_sub_new(&sp, &err);
-    int bad = chk ? ttb_sub_check(chk, &pr, &err) : -1;
-    ttb_sub_free(chk);
-    if (bad) fail(L, what + " at the parameters' defaults: " + err.msg);
+    if (ttb_sub_check(built.get(), &pr, &err))
+      fail(L, what + " at the parameters' defaults: " + err.msg);
   }
   sub.where = place(L);
   f.model.subs.push_back(sub);

@@ -55,12 +55,13 @@ struct Input {
 
 // A linear substructure held as sparse data (ttb_substructure.h): its
 // layout in numbers, its properties as parameter expressions (one per double
-// of ttb_sub_props, in that struct's order), its DOF count.
+// of ttb_sub_props, in that struct's order), its DOF and work counts.
 struct Substructure {
   std::string name;
   ttb_sub_spec spec{};
   std::vector<GiNaC::ex> props;  // kSubProps entries, as ttb_sub_props lays them out
-  int ndof = 0;
+  int ndof = 0;     // its DOFs (ttb_sub_ndof of the layout)
+  long nwork = 0;   // doubles of its assembled values (ttb_sub_nwork)
   SourcePlace where;
 };
 constexpr int kSubProps = int(sizeof(ttb_sub_props) / sizeof(double));
