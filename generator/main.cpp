@@ -62,18 +62,28 @@ uint64_t fnv1a(const std::string &text, uint64_t h = TTB_HASH_START) {
   return ttb_hash_bytes(h, text.data(), text.size());
 }
 
+// Appends the .lua files under dir and its subfolders (ttb.en1991.hslm is
+// ttb/en1991/hslm.lua) to files; names beginning with a dot are skipped.
+void find_blocks(const std::string &dir, std::vector<std::string> &files) {
+  DIR *d = opendir(dir.c_str());
+  if (!d) return;
+  while (dirent *e = readdir(d)) {
+    std::string n = e->d_name, path = dir + "/" + n;
+    struct stat st;
+    if (n[0] == '.' || stat(path.c_str(), &st) != 0) continue;
+    if (S_ISDIR(st.st_mode))
+      find_blocks(path, files);
+    else if (n.size() > 4 && n.compare(n.size() - 4, 4, ".lua") == 0)
+      files.push_back(path);
+  }
+  closedir(d);
+}
+
 // FNV-1a 64 over the model file, every building block and the generator's own
 // sources (TTB_GENERATOR_HASH, taken by CMake): all the emitted code depends on.
 std::string source_hash(const std::string &model, const std::string &libdir) {
   std::vector<std::string> files{model};
-  std::string blocks = libdir + "/ttb";
-  if (DIR *d = opendir(blocks.c_str())) {
-    while (dirent *e = readdir(d)) {
-      std::string n = e->d_name;
-      if (n.size() > 4 && n.compare(n.size() - 4, 4, ".lua") == 0) files.push_back(blocks + "/" + n);
-    }
-    closedir(d);
-  }
+  find_blocks(libdir + "/ttb", files);
   std::sort(files.begin() + 1, files.end());
   uint64_t h = fnv1a(TTB_GENERATOR_HASH);
   for (const std::string &f : files) h = fnv1a(read_file(f), h);
