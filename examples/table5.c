@@ -2,7 +2,7 @@
  * table5.c: the paper's Table 5: the first four natural frequencies of the
  * right and left bridge beams and the critical speeds, with the magnetic field.
  *
- * Problem (docs/model.md, models/ttb/ttbi_system.lua, generated/ttbi.c).
+ * Problem (docs/model.md, models/ttb/ttbi/system.lua, generated/ttbi.c).
  *   Bare simply supported beam of span L, E_b I_b, mu_b in a longitudinal
  *   field of dimensionless intensity H_m (paper eqs. 6-9):
  *     omega_j^2 = [E_b I_b (j pi/L)^4 + kappa_m (j pi/L)^2] / mu_b,

@@ -14,7 +14,7 @@
 -- E I, mu, a node under every sleeper, pinned at both ends, Rayleigh damping
 -- zeta_d at its first frequency and at 30 Hz; the rail's Rayleigh damping
 -- zeta_r at 50 and 500 Hz.
--- Vehicle (ttb.vehicle2d, the coach's halves): car body, two bogies, four
+-- Vehicle (ttb.vehicles.car2d, the coach's halves, on ttb.contact.unilateral): car body, two bogies, four
 -- wheels; secondary (k_s, c_s) and primary (k_1, c_1) suspensions; Hertz's
 -- contact law P = C_H delta^(3/2) (unilateral, the wheel may lift), C_H
 -- from G = 4.57e-8 R^-0.149 m/N^(2/3) for the wheel radius R = 0.46 m.
@@ -30,7 +30,8 @@
 -- The run starts with the rear wheel 10 m into the track and ends with the
 -- front wheel 10 m before its end, at speed v.
 local fe = require "ttb.fe_track"
-local vehicle2d = require "ttb.vehicle2d"
+local car2d = require "ttb.vehicles.car2d"
+local contact = require "ttb.contact"
 
 local APPROACH = arg("APPROACH", 51.6, "track before the bridge [m]")
 local SPAN = arg("SPAN", 50.1, "the bridge's span [m]")
@@ -91,12 +92,12 @@ local track = fe.track {
 }
 local zeta = input("zeta", "m", "the rail's vertical irregularity")
 local span = 2 * (p.l_b + p.l_w)
-local coach = vehicle2d.new {
-  front = 10 + span + p.v * t, g = p.g, rail = track, zeta = function(x) return zeta(x) end,
-  contact = "unilateral",
+local coach = car2d.new {
+  front = 10 + span + p.v * t, g = p.g,
+  contact = contact.unilateral { rail = track, zeta = function(x) return zeta(x) end, C_H = p.C_H,
+                                 Q0 = (p.m_c / 4 + p.m_b / 2 + p.m_w) * p.g },
   p = { m_c = p.m_c, I_c = p.I_c, m_b = p.m_b, I_b = p.I_b, m_w = p.m_w, l_b = p.l_b, l_w = p.l_w,
-        k_s = p.k_s, c_s = p.c_s, k_p = p.k_1, c_p = p.c_1, C_H = p.C_H,
-        Q0 = (p.m_c / 4 + p.m_b / 2 + p.m_w) * p.g },
+        k_s = p.k_s, c_s = p.c_s, k_p = p.k_1, c_p = p.c_1 },
 }
 duration((x_b - 20 - span) / p.v)
 
@@ -104,10 +105,10 @@ local mid = APPROACH + SPAN / 2
 output("deck_mid", track:deck(1):w(mid), "m")
 output("deck_mid_acc", ddot(track:deck(1):w(mid)), "m/s^2")
 output("rail_mid", track:w(mid), "m")
-output("body_acc", ddot(coach.body.r_c), "m/s^2")
+output("body_acc", ddot(coach.car.y), "m/s^2")
 for k = 1, 4 do
-  output("P" .. k, coach.contact_force[k], "N")
+  output("P" .. k, coach.contact_force[k][0], "N")
   output("rail_w" .. k, track:w(coach.x[k]), "m")
 end
-output("contact1", coach.compression[1], "m", { event = true })
+output("contact1", coach.compression[1][0], "m", { event = true })
 report("f1_deck", f1, "Hz")

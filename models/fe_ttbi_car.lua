@@ -3,10 +3,10 @@
 -- track's values and the bridge of models/ttbi.lua, Eroglu, Koc, Esen,
 -- IJMS 242 (2023) 108023, there on modal layers).
 --
--- Vehicle (ttb.vehicle, 24 DOF): car body (bounce r_cy, lateral r_cz, pitch
+-- Vehicle (ttb.vehicles.car3d, 24 DOF): car body (bounce r_cy, lateral r_cz, pitch
 -- theta_cz, roll theta_cx), two bogies (the same four), four wheelsets
 -- (bounce, lateral, roll); secondary and primary suspensions at z = +-a,
--- +-d_p; the car and speed of the paper's model, ttb.ttbi_system's
+-- +-d_p; the car and speed of the paper's model, ttb.ttbi.system's
 -- ttbi.car_values() (docs/model.md), with no parameter marked for fitting (a
 -- model with a substructure has none). The front wheelset at x_1 = X0 + v t.
 -- Contact (ttb.contact.hertz): per wheel a linearised Hertz spring k_H =
@@ -64,8 +64,8 @@
 --
 --   build/bin/ttb run models/fe_ttbi_car.lua --method newmark --dt 1e-3
 local fe = require "ttb.fe_track"
-local ttbi = require "ttb.ttbi_system"
-local vehicle = require "ttb.vehicle"
+local ttbi = require "ttb.ttbi.system"
+local car3d = require "ttb.vehicles.car3d"
 local contact = require "ttb.contact"
 
 local APPROACH = arg("APPROACH", 30, "track before the bridge [m]")
@@ -79,7 +79,7 @@ if CONTACT ~= 0 and CONTACT ~= 1 then fail("argument CONTACT: 0 or 1") end
 local L, l_s = 50, 0.6
 local x_b = APPROACH + L + AFTER
 
-local spec = ttbi.car_values() -- the paper's car and speed (ttb.ttbi_system)
+local spec = ttbi.car_values() -- the paper's car and speed (ttb.ttbi.system)
 for name, value in pairs {
   k_H   = { 1.3e9,  "N/m",    "linearised Hertz contact stiffness per wheel (CONTACT 0)" },
   C_H   = { 9.1075e10, "N/m^1.5", "Hertz contact constant per wheel (CONTACT 1)" },
@@ -138,7 +138,7 @@ else
 end
 local span = 2 * (p.l_b + p.l_w)
 local front = 10 + span + p.v * t
-local train = vehicle.new { front = front, g = p.g, contact = c, p = p }
+local train = car3d.new { front = front, g = p.g, contact = c, p = p }
 duration((x_b - 20 - span) / p.v)
 
 local mid = APPROACH + L / 2

@@ -3,20 +3,20 @@
 -- sweep over trains and speeds needs no regeneration for:
 --   ttb sweep hslm_bridge --vary v=40:120:0.5 --vary train=1:10:1
 --
--- The span: ttb.hslm_span (modal coordinates q_1 .. q_5 of the deck, modes
+-- The span: ttb.en1991.hslm_span (modal coordinates q_1 .. q_5 of the deck, modes
 -- switched on by the parameter modes, damping ratio zeta in every mode).
--- Train: parameter train = j selects HSLM-A<j> (ttb.hslm): axle k of slot
+-- Train: parameter train = j selects HSLM-A<j> (ttb.en1991.hslm): axle k of slot
 -- k = 1 .. 50 has position x_k = sum_j [train = j] x_kj and force
 -- P_k = sum_j [train = j] P_j (0 where HSLM-A<j> has fewer axles), the
 -- selection [train = j] = span(train, j - 1/2, j + 1/2) a parameter-only
 -- factor, computed once per parameter set. The forces act on the modes in use
 -- (ttb.axle_loads):
 --   Q_i = - on_i sum_k P_k span(v t - x_k, 0, L) phi_i(v t - x_k).
--- Outputs (ttb.hslm_span): deflection and acceleration at midspan and the
+-- Outputs (ttb.en1991.hslm_span): deflection and acceleration at midspan and the
 -- quarter points (downward deflection is negative).
-local hslm_span = require "ttb.hslm_span"
+local hslm_span = require "ttb.en1991.hslm_span"
 local axle_loads = require "ttb.axle_loads"
-local hslm = require "ttb.hslm"
+local hslm = require "ttb.en1991.hslm"
 
 local s = hslm_span.new()
 local p = s.p

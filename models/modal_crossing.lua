@@ -17,6 +17,8 @@
 --   zeta_j = c_b / (2 mu 2 pi f_j)   (then beta_j = sqrt(2/L) q_j).
 local beam = require "ttb.beam"
 local modal = require "ttb.modal_bridge"
+local contact = require "ttb.contact"
+local sprung_mass = require "ttb.vehicles.sprung_mass"
 
 local MODES = 4
 
@@ -35,13 +37,14 @@ local p = params {
 
 local x = p.v * t
 
--- The sprung mass over a deck deflection w (a function of the moving point).
-local function vehicle(name, w)
-  local z = coord("z_" .. name, "m", "body displacement over the " .. name .. " bridge (up)")
-  kinetic(p.M * dot(z) ^ 2 / 2 + p.m_w * dot(w) ^ 2 / 2)
-  potential(p.M * p.g * z + p.m_w * p.g * w)
-  spring(p.k, p.c, z - w)
-  return z
+-- The sprung mass over a deck (ttb.vehicles.sprung_mass), its wheel in rigid
+-- contact with the deck's rail line.
+local function vehicle(name, deck)
+  return sprung_mass.new {
+    y = "z_" .. name, meaning = "body displacement over the " .. name .. " bridge (up)",
+    front = x, g = p.g, contact = contact.rigid { rail = deck, g = p.g },
+    p = { M = p.M, m_w = p.m_w, k = p.k, c = p.c },
+  }
 end
 
 local b = beam.simply_supported { name = "beam", L = p.L, EI = p.EI, mu = p.mu, c = p.c_b,
@@ -50,8 +53,8 @@ include(b)
 local bridge = modal.bridge { name = "bridge", modes = MODES, lines = { "C" } }
 include(bridge)
 
-local z_beam = vehicle("beam", b:w(x))
-local z_modal = vehicle("modal", bridge:line("C"):w(x))
+local z_beam = vehicle("beam", b).car.y
+local z_modal = vehicle("modal", bridge:line("C")).car.y
 
 duration(p.L / p.v)
 

@@ -15,9 +15,9 @@
 -- 1/2 kappa_m sum (j pi/L)^2 beta_j^2 (ttb.magnetic), D = 1/2 c_bb sum beta_j'^2,
 -- c_bb = 2 xi_b mu_b omega_b1 (paper eq. 7).
 -- The front wheelset starts at x_0 and the run ends when the rear one is
--- 5 m past the bridge (ttb.ttbi_approach_layout).
-local ttbi = require "ttb.ttbi_system"
-local layout = require "ttb.ttbi_approach_layout"
+-- 5 m past the bridge (ttb.ttbi.approach_layout).
+local ttbi = require "ttb.ttbi.system"
+local layout = require "ttb.ttbi.approach_layout"
 local beam = require "ttb.beam"
 local magnetic = require "ttb.magnetic"
 

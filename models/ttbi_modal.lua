@@ -19,8 +19,8 @@
 -- spans), deck_37_5 the deck under line R at 37.5 m (the middle of the
 -- second). No magnetic field, no Table 5 reports (they belong to the
 -- paper's beam).
-local ttbi = require "ttb.ttbi_system"
-local layout = require "ttb.ttbi_approach_layout"
+local ttbi = require "ttb.ttbi.system"
+local layout = require "ttb.ttbi.approach_layout"
 local modal = require "ttb.modal_bridge"
 
 local MODES = 24        -- sine modes of every layer of each line

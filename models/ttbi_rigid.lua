@@ -13,7 +13,7 @@
 -- paper's eqs. 11-13): d/dt zeta_s(x_k) = v zeta_s'(x_k), d2/dt2 = v^2 zeta_s''(x_k),
 -- so a profile must be smooth to its second derivative (the runtime's
 -- cubic splines are C2).
-local ttbi = require "ttb.ttbi_system"
+local ttbi = require "ttb.ttbi.system"
 local contact = require "ttb.contact"
 
 local p = ttbi.parameters()

@@ -13,7 +13,7 @@ if math.type(MODES) ~= "integer" or MODES < 1 or MODES > 256 then
   fail("argument MODES: a whole number of modes from 1 to 256")
 end
 --
--- Coordinates: 24 per car (ttb.vehicle, prefix c<k>_: car body, two bogies,
+-- Coordinates: 24 per car (ttb.vehicles.car3d, prefix c<k>_: car body, two bogies,
 -- four wheelsets) and 8 MODES for the track and bridge (ttb.track, per side
 -- rail, sleeper, ballast, bridge): 24 CARS + 8 MODES, 104 by default.
 -- Energies: those of ttbi.lua for every car (suspensions, gravity, Hertz
@@ -34,7 +34,7 @@ end
 -- displacement relative to t = 0); bridge midspan deflections and
 -- accelerations per beam; x1_over_L = v t / L. Reports: the bare bridge
 -- frequencies and critical speeds of ttbi (d = 2 l_b + 2 l_w).
-local ttbi = require "ttb.ttbi_system"
+local ttbi = require "ttb.ttbi.system"
 local contact = require "ttb.contact"
 local train = require "ttb.train"
 

@@ -17,7 +17,7 @@
 -- The compressions delta_kS are event outputs: the integrators locate their
 -- zero crossings, and ttb run lists every loss of contact per wheel with its
 -- moment and duration (out/ttbi_unilateral_events.csv).
-local ttbi = require "ttb.ttbi_system"
+local ttbi = require "ttb.ttbi.system"
 
 local p = ttbi.parameters()
 ttbi.assemble(p, ttbi.unilateral_contact(p))

@@ -13,7 +13,7 @@
 -- per mode, however many axles the train has.
 -- x_k and P_k may be numbers or parameter expressions: an axle with P_k = 0 at
 -- a parameter set is absent there (one model then serves trains of different
--- lengths; ttb.hslm and models/hslm_bridge.lua).
+-- lengths; ttb.en1991.hslm and models/hslm_bridge.lua).
 local axle_loads = {}
 
 -- The beam's deflection under the axle x behind the first: w(v t - x, t), zero
@@ -27,6 +27,12 @@ function axle_loads.deflection(b, v, x)
     w = w + sqrt(2 / b.L) * (sin(i * a) * cos(i * bk) - cos(i * a) * sin(i * bk)) * b.q[i]
   end
   return span(v * t - x, 0, b.L) * w
+end
+
+-- The beam under axles whose first is at v t, as a rail for ttb.contact:
+-- rail:w(x) = deflection(b, v, v t - x) for an axle at x(t).
+function axle_loads.rail(b, v)
+  return { w = function(_, x) return axle_loads.deflection(b, v, v * t - x) end }
 end
 
 -- opts: beam (ttb.beam), v (speed), axles = { { x = x_1, P = P_1 }, ... }.

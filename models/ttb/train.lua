@@ -1,9 +1,10 @@
 -- A train: rail vehicles in a row, each car body coupled to the next
 -- (docs/model.md "Train of several cars").
 --
--- Car k (k = 1 at the front) is built by its type, by default ttb.vehicle
--- (car body, two bogies, four wheelsets, its own suspensions, contact and
--- gravity), with the coordinate prefix "c<k>_" and its front axle at
+-- Car k (k = 1 at the front) is built by its type, a vehicle of ttb.vehicles
+-- (by default car3d: car body, two bogies, four wheelsets, its own
+-- suspensions, contact and gravity; or car2d, articulated2d, sprung_mass),
+-- with the coordinate prefix "c<k>_" and its front axle at
 --   x_k(t) = x_front(t) - s_k,
 -- s_k the distance from the train's first axle back to the car's first axle.
 -- Unless a car gives s_k (`at`), the cars follow one another coupler to
@@ -15,26 +16,29 @@
 -- bodies' motions at the coupler points, at height h from their centres:
 --   vertical  e = (r_y + x_r theta_z)_k - (r_y + x_f theta_z)_(k+1)        (k_v, c_v)
 --   lateral   e = (r_z + h theta_x)_k - (r_z + h theta_x)_(k+1)            (k_l, c_l)
--- with x_f = l_b + l_w + o and x_r = x_f - l the coupler offsets from the
--- car body's centre (the car's first axle is l_b + l_w ahead of its centre).
+-- (the lateral one only when k_l is given: cars in the vertical plane have
+-- none), with x_f = a_1 + o and x_r = x_f - l the coupler offsets from the
+-- car body's centre, a_1 = car:axle_offset() the car's first axle ahead of
+-- its centre (l_b + l_w for car3d and car2d; ttb.vehicles.base).
 -- A car type is a table:
---   p         the parameters of ttb.vehicle (masses, inertias, suspensions,
---             axle offsets l_b, l_w, ...)
+--   p         the parameters of its builder (masses, inertias, suspensions,
+--             axle offsets, ...)
 --   length    l, over the couplers;  overhang  o, front coupler to first axle
---   build     (optional) a function(opts) making the car from the options of
---             vehicle.new (prefix, front, g, contact, p) and ahead (the car
---             built before it, nil for the first: an articulated car rests on
---             a bogie of the car ahead), returning a vehicle (car, bogies,
---             wheelsets, x, contact_force, mass); default vehicle.new.
+--   build     (optional) the builder, a function(opts) making the car from
+--             prefix, front, g, contact, p and ahead (the car built before
+--             it, nil for the first: an articulated car rests on a bogie of
+--             the car ahead), returning a vehicle (ttb.vehicles.base);
+--             default ttb.vehicles.car3d's new.
 -- The train adds every energy when built.
-local vehicle = require "ttb.vehicle"
+local car3d = require "ttb.vehicles.car3d"
 local suspension = require "ttb.suspension"
 
 local train = {}
 
 -- opts: cars = { { type = car_type, at = s_k (optional), prefix = (optional) }, ... },
 -- front (x of the first axle, a function of t), g, contact (ttb.contact),
--- coupler = { k_v, c_v, k_l, c_l, h } (between every two cars), or false for
+-- coupler = { k_v, c_v, k_l, c_l, h } (between every two cars; k_l and c_l
+-- optional), or false for
 -- cars joined otherwise (articulated cars sharing bogies) or not at all.
 -- Returns { cars[k] (vehicles), at[k] (s_k), axles (every wheelset position
 -- x(t), front to back), length (first to last axle), mass, couplers[k] (the
@@ -59,7 +63,7 @@ function train.new(opts)
       local prev = cars[k - 1].type
       s = s - prev.overhang + prev.length + ty.overhang
     end
-    local build = ty.build or vehicle.new
+    local build = ty.build or car3d.new
     local car = build { prefix = spec.prefix or ("c" .. k .. "_"), front = opts.front - s,
                         g = opts.g, contact = opts.contact, p = ty.p, ahead = made.cars[k - 1] }
     made.cars[k], made.at[k] = car, s
@@ -68,16 +72,24 @@ function train.new(opts)
   end
   made.length = opts.front - made.axles[#made.axles]
   for k = 1, coupler and #cars - 1 or 0 do
+    for _, c in ipairs { k, k + 1 } do
+      if type(made.cars[c].axle_offset) ~= "function" then
+        fail("train: car " .. c .. "'s builder must return a vehicle with :axle_offset() (ttb.vehicles.base)")
+      end
+    end
     local ahead, behind = cars[k].type, cars[k + 1].type
-    local x_rear = ahead.p.l_b + ahead.p.l_w + ahead.overhang - ahead.length
-    local x_front = behind.p.l_b + behind.p.l_w + behind.overhang
+    local x_rear = made.cars[k]:axle_offset() + ahead.overhang - ahead.length
+    local x_front = made.cars[k + 1]:axle_offset() + behind.overhang
     local a, b = made.cars[k].car, made.cars[k + 1].car
     made.couplers[k] = {
       vertical = suspension.vertical { k = coupler.k_v, c = coupler.c_v, upper = a, lower = b,
                                        x_upper = x_rear, x_lower = x_front, z = 0 },
-      lateral = suspension.lateral { k = coupler.k_l, c = coupler.c_l, upper = a, lower = b,
-                                     y_upper = coupler.h, y_lower = coupler.h },
     }
+    if coupler.k_l ~= nil then
+      made.couplers[k].lateral = suspension.lateral { k = coupler.k_l, c = coupler.c_l, upper = a,
+                                                      lower = b, y_upper = coupler.h,
+                                                      y_lower = coupler.h }
+    end
   end
   return made
 end

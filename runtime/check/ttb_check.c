@@ -26,7 +26,7 @@ int ttb_check_resonances(double n0, double D, double lo, double hi, double *v, i
   return n;
 }
 
-/* The deck's modes in the model: its coordinates deck_q<i> (ttb.hslm_span). */
+/* The deck's modes in the model: its coordinates deck_q<i> (ttb.en1991.hslm_span). */
 static int deck_modes(const ttb_model *m) {
   int i, n = 0;
   for (i = 0; i < m->nq; i++) n += strncmp(m->coord_names[i], "deck_q", 6) == 0;
@@ -41,7 +41,7 @@ static int numbers(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb_
   r->modes = ttb_en_modes(b->span, b->EI, b->mass, &r->f_max);
   if (r->modes > deck_modes(m))
     return ttb_fail(err, TTB_EINVAL, "%s: n_0 = %.3g Hz: the modes up to %.3g Hz are %d, more "
-                    "than the %d of models/ttb/hslm_span.lua, which needs n_0 of at least 1.2 Hz",
+                    "than the %d of models/ttb/en1991/hslm_span.lua, which needs n_0 of at least 1.2 Hz",
                     b->where, r->n0, r->f_max, r->modes, deck_modes(m));
   r->zeta_table = ttb_en_damping(b->structure, b->span);
   r->dzeta = ttb_en_extra_damping(b->span);

@@ -250,7 +250,7 @@ int ttb_hslm_load(const char *libdir, ttb_hslm_train *trains, ttb_error *err) {
   ttb_sandbox_limits limits = ttb_sandbox_reading_limits();
   lua_State *L;
   int rc;
-  snprintf(path, sizeof path, "%s/ttb/hslm.lua", libdir);
+  snprintf(path, sizeof path, "%s/ttb/en1991/hslm.lua", libdir);
   if ((rc = ttb_input_file(path, MAX_FILE_BYTES, "HSLM table", err))) return rc;
   if (!(L = ttb_sandbox_open(&limits))) return ttb_fail(err, TTB_ENOMEM, "out of memory reading %s", path);
   lua_pushcfunction(L, hslm_protected);

@@ -1,7 +1,7 @@
 /*
  * ttb_check_file.h: the description files of `ttb check`, read through the
  * one sandbox (ttb_sandbox.h): a bridge file, and the HSLM-A trains of the
- * block library (models/ttb/hslm.lua, the same file the models load).
+ * block library (models/ttb/en1991/hslm.lua, the same file the models load).
  *
  * A bridge file is Lua with one call (docs/check.md):
  *   bridge {
@@ -17,7 +17,7 @@
  *     speed_step = 1.8,                    -- optional, [km/h] (0.5 m/s)
  *     track = "standard",                  -- optional: "standard" (Phi_3) or "careful" (Phi_2)
  *     vehicles = "moving_forces",          -- optional: "moving_forces" (the trains as axle
- *                                          -- loads) or "coupled" (as vehicles, ttb.hslm_train)
+ *                                          -- loads) or "coupled" (as vehicles, ttb.en1991.hslm_train)
  *   }
  * A missing, unknown, non-finite or non-physical value stops the reading with
  * the file and the line of the bridge call.
@@ -56,7 +56,7 @@ typedef struct ttb_hslm_train {
   double x[TTB_HSLM_MAX_AXLES]; /* positions behind the first axle [m] */
 } ttb_hslm_train;
 
-/* The trains of <libdir>/ttb/hslm.lua: exactly TTB_HSLM_TRAINS of them. */
+/* The trains of <libdir>/ttb/en1991/hslm.lua: exactly TTB_HSLM_TRAINS of them. */
 int ttb_hslm_load(const char *libdir, ttb_hslm_train *trains, ttb_error *err);
 
 #endif

@@ -2,7 +2,7 @@
  * test_en1991: the EN 1991-2 / EN 1990 A2 numbers of a check (ttb_en1991.h)
  * against values worked out here from the standard's formulas, and the static
  * deflections against second methods; the HSLM-A table as ttb check reads it
- * (models/ttb/hslm.lua through the sandbox) against Table E.1 and Figure E.1
+ * (models/ttb/en1991/hslm.lua through the sandbox) against Table E.1 and Figure E.1
  * written out here.
  */
 #include <math.h>

@@ -1,6 +1,6 @@
 /*
  * test_hslm_coupled: the coupled HSLM-A1 train (models/hslm_coupled.lua with
- * TRAIN=1, ttb.hslm_train) against the same train as moving forces
+ * TRAIN=1, ttb.en1991.hslm_train) against the same train as moving forces
  * (the shipped hslm_bridge, train = 1) as the vehicles' masses go to zero.
  *
  * With mass_scale = eps every vehicle mass, inertia, stiffness and damping is

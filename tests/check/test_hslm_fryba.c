@@ -30,7 +30,7 @@
 static const ttb_model *m = &hslm_bridge_model;
 
 /* HSLM-A1 written from EN 1991-2 Figure E.1 here, independently of
-   models/ttb/hslm.lua: N = 18, D = 18 m, d = 2 m, P = 170 kN. */
+   models/ttb/en1991/hslm.lua: N = 18, D = 18 m, d = 2 m, P = 170 kN. */
 #define N_A1 18
 #define D_A1 18.0
 #define P_A1 170e3

@@ -19,3 +19,10 @@ add_test(NAME bridges_approach_static
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
     sh ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.sh $<TARGET_FILE:ttb>
     ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.lua ${CMAKE_CURRENT_BINARY_DIR}/approach_static)
+
+# ttb.vehicles.car2d on a rigid ground line: its bounce, pitch and bogie
+# pitch frequencies and its static wheel load against their closed forms.
+add_test(NAME model_car2d_ground
+  COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
+    sh ${CMAKE_CURRENT_SOURCE_DIR}/car2d_ground.sh $<TARGET_FILE:ttb>
+    ${CMAKE_CURRENT_SOURCE_DIR}/car2d_ground.lua ${CMAKE_CURRENT_BINARY_DIR}/car2d_ground)

@@ -1,7 +1,7 @@
 -- The high-speed load model HSLM-A of EN 1991-2:2003, Annex E (Figure E.1 and
 -- Table E.1): ten universal trains HSLM-A1 ... A10 given as point forces
 -- (axle loads) at fixed spacings. Plain data and plain Lua: model files load it
--- with require "ttb.hslm", and `ttb check` reads the same file through the
+-- with require "ttb.en1991.hslm", and `ttb check` reads the same file through the
 -- sandbox, so the trains are written down once (docs/hslm.md has the sources).
 --
 -- Each train: a power car, an end coach, N intermediate coaches of length D,

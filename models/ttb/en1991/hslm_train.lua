@@ -1,16 +1,11 @@
--- An HSLM-A train (ttb.hslm) as coupled vehicles in the vertical plane
+-- An HSLM-A train (ttb.en1991.hslm) as coupled vehicles in the vertical plane
 -- (docs/hslm.md "Coupled trains"), built with ttb.train from its cars:
 -- a power car, an end coach, N intermediate coaches, an end coach, a power car.
 --
--- Bodies (each a ttb.rigid_body in bounce y, up, and pitch theta, nose up):
---   car body c: mass m_c, inertia m_c r_c^2, centre of mass x_c behind the
---     car's first axle; it rests at each of its two bogie centres a_j on a
---     secondary spring-damper (k_s, c_s):  e = (y_c + (x_c - a_j) theta_c) - y_bj
---   bogie b: mass m_b, inertia I_b, two wheelsets at +- h_b (half its axle
---     spacing) on primary spring-dampers (k_p, c_p):  e = (y_b +- h_b theta_b) - u_k
---   wheelset k: mass m_w, rigid contact: it follows the deck under it,
---     u_k = w(v t - x_k, t) (the caller's deflection, zero off the span), so
---     T = 1/2 m_w (du_k/dt)^2 brings the moving mass into the deck's equations.
+-- Cars: ttb.vehicles.articulated2d (car bodies and bogies in bounce and
+-- pitch on their suspensions), the wheelsets in rigid contact with the deck
+-- (ttb.contact.rigid on the caller's rail: they follow it, u_k = w(x_k(t)),
+-- zero off the span, and bring the moving mass into its equations).
 -- Articulation (Figure E.1): the N + 1 bogies between the end coaches and the
 -- intermediate coaches each carry the ends of two car bodies; a car builds its
 -- own bogies (the power car both, the front end coach its own and the
@@ -32,10 +27,10 @@
 -- coach, docs/hslm.md). Every mass, inertia, stiffness and damping is
 -- multiplied by scale (the vehicles' frequencies and damping ratios stay, their
 -- dynamic forces go as scale; scale -> 0 is the moving-force train).
-local rigid_body = require "ttb.rigid_body"
-local suspension = require "ttb.suspension"
+local articulated2d = require "ttb.vehicles.articulated2d"
+local contact = require "ttb.contact"
 local train = require "ttb.train"
-local hslm = require "ttb.hslm"
+local hslm = require "ttb.en1991.hslm"
 
 local hslm_train = {}
 
@@ -51,54 +46,9 @@ hslm_train.coach = { m_w = 1900, m_b = 2900, I_b = 2508, k_p = 2.0e6, c_p = 12e3
                      k_s = 580e3, c_s = 20e3 }
 hslm_train.gyration = 0.32 -- r_c / bogie spacing of the car body
 
--- A car: p = { kind (power_car or coach), m_c, x_c, r, supports = { s_1, s_2 },
--- scale }, s_j = { axles = { o_1, o_2 } } for a bogie the car builds (its axles
--- behind the car's first axle) or { at = a_j } for the rear bogie of the car
--- ahead (its centre behind the car's first axle).
-local function build(opts)
-  local p, pre, e = opts.p, opts.prefix, opts.p.scale
-  local kind = p.kind
-  local v = { bogies = {}, wheelsets = {}, x = {}, mass = p.m_c }
-  v.car = rigid_body.new { name = pre .. "car body", m = e * p.m_c, I_z = e * p.m_c * p.r ^ 2,
-                           y = pre .. "y", pitch = pre .. "theta" }
-  include(v.car)
-  for j, s in ipairs(p.supports) do
-    local bogie, at = nil, s.at
-    if s.axles then
-      local o1, o2 = s.axles[1], s.axles[2]
-      at = (o1 + o2) / 2
-      local id = pre .. "b" .. (#v.bogies + 1)
-      bogie = rigid_body.new { name = id, m = e * kind.m_b, I_z = e * kind.I_b,
-                               y = id .. "_y", pitch = id .. "_theta" }
-      include(bogie)
-      v.bogies[#v.bogies + 1] = bogie
-      v.mass = v.mass + kind.m_b
-      for _, o in ipairs { o1, o2 } do
-        local x = opts.front - o
-        local ws = rigid_body.new { name = pre .. "wheelset " .. (#v.x + 1), m = e * kind.m_w,
-                                    y = opts.contact.deflection(x) }
-        include(ws)
-        suspension.vertical { k = e * kind.k_p, c = e * kind.c_p, upper = bogie, lower = ws,
-                              x_upper = at - o, z = 0 }
-        v.wheelsets[#v.wheelsets + 1], v.x[#v.x + 1] = ws, x
-        v.mass = v.mass + kind.m_w
-      end
-    else
-      local ahead = opts.ahead
-      if not (ahead and ahead.bogies[#ahead.bogies]) then
-        fail("hslm_train: car " .. pre .. " rests on the car ahead, which has no bogie")
-      end
-      bogie = ahead.bogies[#ahead.bogies]
-    end
-    suspension.vertical { k = e * kind.k_s, c = e * kind.c_s, upper = v.car, lower = bogie,
-                          x_upper = p.x_c - at, z = 0 }
-  end
-  return v
-end
-
 -- opts: train (a row of hslm.trains), front (x of the first axle, v t),
--- deflection (a function of an axle's position x(t) returning the deck's
--- deflection there), scale (parameter expression). Returns the ttb.train
+-- rail (the deck under the axles: an object with :w(x), x an axle's
+-- position x(t)), scale (parameter expression). Returns the ttb.train
 -- (cars[k].car the car bodies, axles the wheelset positions front to back).
 function hslm_train.new(opts)
   local tr, e = opts.train, opts.scale
@@ -116,7 +66,7 @@ function hslm_train.new(opts)
     end
     cars[#cars + 1] = { at = s, type = { p = { kind = kind, m_c = m_c, x_c = x_c, supports = sup,
                                                r = hslm_train.gyration * spacing, scale = e },
-                                         build = build } }
+                                         build = articulated2d.new } }
   end
   local n = #x
   local function power_car(k)
@@ -137,7 +87,7 @@ function hslm_train.new(opts)
   car(co, k, 1.5 * M, own - (own - art) / 3, own - art, { { at = art }, { k + 2, k + 3 } })
   power_car(n - 3)
   return train.new { cars = cars, front = opts.front, coupler = false,
-                     contact = { deflection = opts.deflection } }
+                     contact = contact.rigid { rail = opts.rail, g = 0 } }
 end
 
 return hslm_train

@@ -1,5 +1,5 @@
 -- The paper's system with rails that run on over the embankment (docs/bridges.md
--- "Approach track"): a layout for ttb.ttbi_system's assemble.
+-- "Approach track"): a layout for ttb.ttbi.system's assemble.
 --
 -- Per side s, one line of ttb.approach_track from x_a = -L_a to x_b = L + L_a
 -- (rail, sleeper and ballast layers in n sine modes of the line, pinned at its

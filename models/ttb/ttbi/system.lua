@@ -1,7 +1,7 @@
 -- The paper's train-track-bridge system in a magnetic field (docs/model.md),
 -- shared by models/ttbi.lua (Hertz contact) and models/ttbi_rigid.lua (rigid).
 --
--- One vehicle (ttb.vehicle: car body, two bogies, four wheelsets) crosses two
+-- One vehicle (ttb.vehicles.car3d: car body, two bogies, four wheelsets) crosses two
 -- parallel simply supported bridge beams of span L, right (s = +1) and left
 -- (s = -1), each under its own layered track (ttb.track: rail, sleeper layer,
 -- ballast layer, bridge beam, n = 4 sine modes per layer, 32 DOF over both
@@ -42,7 +42,7 @@
 -- max_t |daf_signed|. x1_over_L = v t / L is the paper's time axis.
 local track = require "ttb.track"
 local magnetic = require "ttb.magnetic"
-local vehicle = require "ttb.vehicle"
+local car3d = require "ttb.vehicles.car3d"
 local contact = require "ttb.contact"
 
 local ttbi = {}
@@ -195,7 +195,7 @@ end
 function ttbi.assemble(p, make_contact, layout)
   local sides, front, t_end = (layout or ttbi.paper_layout)(p)
   local contact = make_contact { [1] = sides[1].rail, [-1] = sides[-1].rail }
-  local train = vehicle.new { front = front, g = p.g, contact = contact, p = p }
+  local train = car3d.new { front = front, g = p.g, contact = contact, p = p }
 
   duration(t_end)
 

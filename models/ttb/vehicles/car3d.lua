@@ -1,12 +1,14 @@
--- A rail vehicle: car body, two bogies, four wheelsets (docs/model.md "Train", paper
--- Table 1 and C.18), moving at the prescribed front position x_front(t).
+-- The paper's rail vehicle in 3D: car body, two bogies, four wheelsets
+-- (docs/model.md "Train", paper Table 1 and C.18), moving at the prescribed
+-- front position x_front(t), on two rails (ttb.contact with rails).
 --
 -- Coordinates (prefix + name): car r_cy, r_cz, theta_cz (pitch), theta_cx (roll);
 -- bogie j = 1 (front), 2 (rear) r_bjy, r_bjz, theta_bjz, theta_bjx; wheelset
 -- k = 1..4 r_wky, r_wkz, theta_wkx, less what the contact constrains
 -- (ttb.contact). 24 DOF with Hertz contact, 16 with rigid contact.
--- Geometry: bogie j at x_bj = +l_b / -l_b from the car centre, wheelset k at
--- x_wk = +l_w (leading) / -l_w (trailing) from its bogie's centre, so
+-- Geometry (ttb.vehicles.two_bogie): bogie j at x_bj = +l_b / -l_b from the
+-- car centre, wheelset k at x_wk = +l_w (leading) / -l_w (trailing) from its
+-- bogie's centre, so
 --   x_1 = x_front, x_2 = x_front - 2 l_w, x_3 = x_front - 2 l_b,
 --   x_4 = x_front - 2 l_b - 2 l_w.
 -- Elements (ttb.suspension; s = +1 right, -1 left):
@@ -24,69 +26,60 @@
 -- equilibrium sags under gravity; the runtime starts from it.
 -- The vehicle adds all its energies when built; a second car is a second call
 -- with another prefix and front position (and, if it differs, parameter table).
-local rigid_body = require "ttb.rigid_body"
 local suspension = require "ttb.suspension"
+local two_bogie = require "ttb.vehicles.two_bogie"
 
-local vehicle = {}
+local car3d = {}
 
 local SIDES = { 1, -1 }
 
--- opts: prefix (default ""), front (x_1(t)), g, contact (ttb.contact),
--- p: a table with m_c, I_cx, I_cz, m_b, I_bx, I_bz, m_w, I_wx, l_b, l_w, a,
---    d_p, h_c, h_bg, h_w, k_by, c_by, k_bz, c_bz, k_wy, c_wy, k_wz, c_wz.
--- Returns { car, bogies[j], wheelsets[k], x[k], contact_force[k][s], mass },
--- and compression[k][s] when the contact has one (ttb.contact unilateral).
-function vehicle.new(opts)
-  local p, pre, g, c = opts.p, opts.prefix or "", opts.g, opts.contact
-  local v = { bogies = {}, wheelsets = {}, x = {}, contact_force = {}, compression = {} }
-  local function body(spec)
-    local b = rigid_body.new(spec)
-    include(b)
-    b:gravity(g)
-    return b
+local function kind(p)
+  local k = {}
+  function k.car(pre)
+    return { name = pre .. "car body", m = p.m_c, I_x = p.I_cx, I_z = p.I_cz,
+             y = pre .. "r_cy", z = pre .. "r_cz", pitch = pre .. "theta_cz", roll = pre .. "theta_cx" }
   end
-  v.car = body { name = pre .. "car body", m = p.m_c, I_x = p.I_cx, I_z = p.I_cz,
-                 y = pre .. "r_cy", z = pre .. "r_cz", pitch = pre .. "theta_cz",
-                 roll = pre .. "theta_cx" }
-  local x_car = opts.front - p.l_b - p.l_w
-  for j, x_b in ipairs { p.l_b, -p.l_b } do
+  function k.bogie(pre, j)
     local id = pre .. "b" .. j
-    local bogie = body { name = pre .. "bogie " .. j, m = p.m_b, I_x = p.I_bx, I_z = p.I_bz,
-                         y = "r_" .. id .. "y", z = "r_" .. id .. "z",
-                         pitch = "theta_" .. id .. "z", roll = "theta_" .. id .. "x" }
-    v.bogies[j] = bogie
+    return { name = pre .. "bogie " .. j, m = p.m_b, I_x = p.I_bx, I_z = p.I_bz,
+             y = "r_" .. id .. "y", z = "r_" .. id .. "z",
+             pitch = "theta_" .. id .. "z", roll = "theta_" .. id .. "x" }
+  end
+  function k.wheelset(pre, n)
+    local wid = pre .. "w" .. n
+    return { name = pre .. "wheelset " .. n, m = p.m_w, I_x = p.I_wx,
+             y = "r_" .. wid .. "y", z = "r_" .. wid .. "z", roll = "theta_" .. wid .. "x" }
+  end
+  function k.secondary(car, bogie, x_b)
     for _, s in ipairs(SIDES) do
-      suspension.vertical { k = p.k_by, c = p.c_by, upper = v.car, lower = bogie,
+      suspension.vertical { k = p.k_by, c = p.c_by, upper = car, lower = bogie,
                             x_upper = x_b, z = s * p.a }
-      suspension.lateral { k = p.k_bz, c = p.c_bz, upper = v.car, lower = bogie,
+      suspension.lateral { k = p.k_bz, c = p.c_bz, upper = car, lower = bogie,
                            y_upper = -p.h_c, y_lower = p.h_bg }
     end
-    for i, x_w in ipairs { p.l_w, -p.l_w } do
-      local k = 2 * (j - 1) + i
-      local wid = pre .. "w" .. k
-      local x = x_car + x_b + x_w
-      local ws = body(c:wheelset({ name = pre .. "wheelset " .. k, m = p.m_w, I_x = p.I_wx,
-                                   y = "r_" .. wid .. "y", z = "r_" .. wid .. "z",
-                                   roll = "theta_" .. wid .. "x" }, x))
-      local loads = {}
-      for _, s in ipairs(SIDES) do
-        loads[#loads + 1] = suspension.vertical { k = p.k_wy, c = p.c_wy, upper = bogie,
-                                                  lower = ws, x_upper = x_w, z = s * p.d_p }
-        suspension.lateral { k = p.k_wz, c = p.c_wz, upper = bogie, lower = ws,
-                             y_upper = -p.h_w }
-      end
-      c:attach(ws, x)
-      v.wheelsets[k], v.x[k] = ws, x
-      v.contact_force[k] = {}
-      for _, s in ipairs(SIDES) do v.contact_force[k][s] = c:force(ws, x, s, loads) end
-      if c.compression then
-        v.compression[k] = {}
-        for _, s in ipairs(SIDES) do v.compression[k][s] = c:compression(ws, x, s) end
-      end
-    end
   end
-  v.mass = p.m_c + 2 * p.m_b + 4 * p.m_w
-  return v
+  function k.primary(bogie, ws, x_w)
+    local loads = {}
+    for _, s in ipairs(SIDES) do
+      loads[#loads + 1] = suspension.vertical { k = p.k_wy, c = p.c_wy, upper = bogie,
+                                                lower = ws, x_upper = x_w, z = s * p.d_p }
+      suspension.lateral { k = p.k_wz, c = p.c_wz, upper = bogie, lower = ws, y_upper = -p.h_w }
+    end
+    return loads
+  end
+  return k
 end
 
-return vehicle
+-- opts: prefix (default ""), front (x_1(t)), g, contact (ttb.contact on two rails),
+-- p: a table with m_c, I_cx, I_cz, m_b, I_bx, I_bz, m_w, I_wx, l_b, l_w, a,
+--    d_p, h_c, h_bg, h_w, k_by, c_by, k_bz, c_bz, k_wy, c_wy, k_wz, c_wz.
+-- Returns a vehicle (ttb.vehicles.base): car, bogies[j], wheelsets[k], x[k],
+-- contact_force[k][s], compression[k][s] (unilateral contact), mass, :axle_offset().
+function car3d.new(opts)
+  if opts.contact and opts.contact.sides and opts.contact.sides[1] == 0 then
+    fail("car3d: the contact must be on two rails (rails = { [1] = right, [-1] = left })")
+  end
+  return two_bogie.build(opts, kind(opts.p or {}))
+end
+
+return car3d
