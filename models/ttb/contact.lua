@@ -57,19 +57,21 @@ local function zero() return 0 end
 
 contact.smooth = { [1] = zero, [-1] = zero }
 
+local function is_rail(r) return type(r) == "table" and type(r.w) == "function" end
+
 local function new(opts, methods)
   local c = setmetatable({}, methods)
   if opts.rail ~= nil then
     if opts.rails ~= nil then fail("contact: give rails (two) or rail (one line), not both") end
-    if type(opts.rail) ~= "table" then fail("contact: rail must be an object with :w(x)") end
+    if not is_rail(opts.rail) then fail("contact: rail must be an object with :w(x)") end
     local zeta = opts.zeta or zero
     if type(zeta) ~= "function" then fail("contact: zeta of one rail must be a function of x") end
     c.rails, c.zeta, c.b, c.sides = { [0] = opts.rail }, { [0] = zeta }, 0, { 0 }
     return c
   end
   c.rails, c.b, c.k_Hz, c.sides = opts.rails, opts.b, opts.k_Hz, { 1, -1 }
-  if not (type(c.rails) == "table" and c.rails[1] and c.rails[-1]) then
-    fail("contact: rails must be { [1] = right rail, [-1] = left rail } (or rail = one line)")
+  if not (type(c.rails) == "table" and is_rail(c.rails[1]) and is_rail(c.rails[-1])) then
+    fail("contact: rails must be { [1] = right rail, [-1] = left rail }, objects with :w(x) (or rail = one line)")
   end
   require_nonnegative(c.b, "half contact distance b")
   c.zeta = opts.zeta or contact.smooth
