@@ -4,8 +4,9 @@
 -- (ttb run modal_crossing --modes bridge=MODES.csv,SHAPES.csv), the two
 -- respond alike (docs/bridges.md "Bridges from modes").
 --
--- Each of the two: a wheel of mass m_w that follows the deck at x = v t
--- (a moving mass) and a body of mass M on a spring k and damper c over it:
+-- Each of the two (ttb.vehicles.sprung_mass on ttb.contact.rigid): a wheel
+-- of mass m_w that follows the deck at x = v t (a moving mass) and a body of
+-- mass M on a spring k and damper c over it:
 --   T = 1/2 M z'^2 + 1/2 m_w (d/dt w(v t))^2,
 --   V = 1/2 k (z - w(v t))^2 + M g z + m_w g w(v t),
 --   D = 1/2 c (z' - d/dt w(v t))^2,   d/dt w(v t) = w_t + v w_x.
