@@ -74,6 +74,7 @@ local function new(opts, methods)
     fail("contact: rails must be { [1] = right rail, [-1] = left rail }, objects with :w(x) (or rail = one line)")
   end
   require_nonnegative(c.b, "half contact distance b")
+  require_nonnegative(c.k_Hz, "lateral contact stiffness k_Hz")
   c.zeta = opts.zeta or contact.smooth
   if not (type(c.zeta) == "table" and c.zeta[1] and c.zeta[-1]) then
     fail("contact: zeta must be { [1] = right profile, [-1] = left profile }")
@@ -92,7 +93,7 @@ end
 function Base:height(ws, s) return ws:vertical_at(0, s * self.b) end
 
 function Base:lateral(ws)
-  if self.k_Hz ~= nil then spring(self.k_Hz, 0, ws:lateral_at(0)) end
+  if self.sides[1] ~= 0 then spring(self.k_Hz, 0, ws:lateral_at(0)) end
 end
 
 function Base:wheelset(spec) return spec end
