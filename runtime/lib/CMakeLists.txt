@@ -30,7 +30,7 @@ add_library(libttb STATIC
   ttb_names.c ttb_params.c ttb_hash.c ttb_random.c ttb_parallel.c
   ttb_spline.c ttb_instance.c ttb_instance_inputs.c ttb_profile.c ttb_bridge_modes.c ttb_fe_beam.c ttb_irregularity.c ttb_rails.c ttb_psd.c
   ttb_simulate.c ttb_integrate.c ttb_events.c ttb_rk4.c ttb_dopri5.c ttb_bdf.c ttb_newmark.c
-  ttb_dense.c ttb_klu.c ttb_band.c ttb_static.c ttb_modes.c
+  ttb_dense.c ttb_klu.c ttb_lowrank.c ttb_band.c ttb_static.c ttb_modes.c
   ttb_history.c ttb_decimate.c ttb_recorder.c ttb_event_log.c ttb_summary.c ttb_fs.c ttb_fileset.c ttb_csv.c ttb_table.c
   ttb_en1991.c ttb_sperling.c ttb_comfort.c ttb_sample.c ttb_number.c)
 set_target_properties(libttb PROPERTIES OUTPUT_NAME ttb C_EXTENSIONS OFF)
@@ -44,4 +44,4 @@ add_library(ttb::ttb ALIAS libttb)
 if(TTB_SANITIZE) # a program linking the installed libttb needs the runtimes too
   target_link_options(libttb INTERFACE ${TTB_SANITIZE_FLAGS})
 endif()
-set_source_files_properties(ttb_integrate.c ttb_rk4.c ttb_dopri5.c ttb_newmark.c PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(ttb_integrate.c ttb_rk4.c ttb_dopri5.c ttb_newmark.c ttb_lowrank.c PROPERTIES COMPILE_OPTIONS "-O3")

@@ -76,6 +76,7 @@
 
 #include "ttb_integrate.h"
 #include "ttb_klu.h"
+#include "ttb_lowrank.h"
 #include "ttb_stepper.h"
 
 #define NEWTON_TOL 0.1  /* the accepted iterate's estimated error, in the weighted norm */
@@ -88,6 +89,9 @@
                            written for 4) */
 typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
+#define LOWRANK_MIN_NQ 200 /* from this size J is solved as a low-rank change of a kept one */
+#define LOWRANK_RANK 128   /* ... changing in at most this many rows and columns (and nq / 4) */
+#define LOWRANK_MISSES 2   /* ... until this many Jacobians in a row changed in more */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
 
@@ -97,6 +101,8 @@ typedef struct newmark {
   double alpha, beta, gamma, rtol, atol;
   ttb_error *err;
   ttb_klu *klu;
+  ttb_lowrank *lr;          /* J as a change of a kept factorisation; NULL: modified Newton */
+  int lr_misses;            /* Jacobians in a row that changed in too many rows or columns */
   int *colptr, *row, *diag; /* J's pattern (nq x nq) and its diagonal's places */
   int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
   double *jv, *jval;        /* the system's Jacobian, J */
@@ -146,6 +152,7 @@ static int build_pattern(newmark *m, const ttb_sparsity *sp) {
 
 static void free_state(newmark *m) {
   if (!m) return;
+  ttb_lowrank_free(m->lr);
   ttb_klu_free(m->klu);
   free(m->colptr);
   free(m->pos);
@@ -216,6 +223,12 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
     return ttb_fail(err, rc, "%s: method %s: the sparse LU (KLU) refuses the Newton matrix's "
                     "pattern (%d x %d, %d entries)%s", label, o->method->name, nq, nq, nnz,
                     rc == TTB_ENOMEM ? ": out of memory" : "");
+  }
+  if (nq >= LOWRANK_MIN_NQ &&
+      ttb_lowrank_create(&m->lr, m->klu, nq, m->colptr, m->row,
+                         nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK)) {
+    free_state(m);
+    return ttb_fail(err, TTB_ENOMEM, "%s: out of memory for method %s", label, o->method->name);
   }
   e->state = m;
   return 0;
@@ -385,11 +398,14 @@ static void predict(const newmark *m, double h, const double *x, double *xnew) {
   }
 }
 
-/* J from the system's Jacobian at (t, x), factorised. */
+/* J from the system's Jacobian at (t, x), factorised, or (m->lr) as a change
+   of the kept factorisation's; J's step is the kept one's while h is within
+   its rounding (STEP_RTOL), so that J's constant entries stay bitwise. */
 static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
   const ttb_system *s = e->sys;
   const ttb_sparsity *sp = s->jac_sparsity;
-  const double cq = (1.0 + m->alpha) * m->beta * h * h, cv = (1.0 + m->alpha) * m->gamma * h;
+  const double hj = m->lr && fabs(h - m->h_fact) <= STEP_RTOL * h ? m->h_fact : h;
+  const double cq = (1.0 + m->alpha) * m->beta * hj * hj, cv = (1.0 + m->alpha) * m->gamma * hj;
   int j, k, rc, col;
   char name[160];
   if ((rc = ttb_eval_check(e, t, x))) return rc;
@@ -406,12 +422,24 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
     for (k = sp->colind[j]; k < sp->colind[j + 1]; k++)
       if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
   }
-  e->nsetup++;
   m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
-  m->h_fact = h;
   m->refresh = 0;
   m->age = 0;
-  if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
+  if (m->lr) {
+    if (!ttb_lowrank_update(m->lr, m->jval, PIVOT_RTOL)) {
+      m->lr_misses = 0;
+      return 0;
+    }
+    if (m->h_fact > 0.0 && ++m->lr_misses >= LOWRANK_MISSES) { /* not low-rank: modified Newton */
+      ttb_lowrank_free(m->lr);
+      m->lr = NULL;
+    }
+  }
+  e->nsetup++;
+  m->h_fact = hj;
+  rc = m->lr ? ttb_lowrank_reference(m->lr, m->jval, PIVOT_RTOL, &col)
+             : ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col);
+  if (rc == TTB_ESINGULAR)
     return ttb_fail(m->err, rc,
                     "%s: %s: the Newton matrix I - (1 + alpha)(beta h^2 da/dq + gamma h da/dq') "
                     "is singular at step %ld, t = %.10g s (no usable pivot in the column of %s)",
@@ -457,7 +485,7 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   const double *fn = k1 + nq;
   double norm = 0.0, old = 0.0, rho = 0.0;
   int i, rc, iter = 0, fresh = 0, have_rhs = 0;
-  int need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  int need_setup = m->lr || m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
   if (!need_setup && m->age_limit > 0 && m->age >= m->age_limit) {
     need_setup = 1; /* this old a factorisation was too slow the last time */
     if (++m->early >= AGE_PROBE) m->age_limit++, m->early = 0; /* try an older one now and then */
@@ -479,7 +507,8 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     }
     for (i = 0; i < nq; i++)
       m->da[i] = -(m->a[i] - (1.0 + m->alpha) * knew[nq + i] + m->alpha * fn[i]);
-    ttb_klu_solve(m->klu, m->da);
+    if (m->lr) ttb_lowrank_solve(m->lr, m->da);
+    else ttb_klu_solve(m->klu, m->da);
     norm = increment_norm(m);
     if (iter > 0) rho = norm / old;
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;

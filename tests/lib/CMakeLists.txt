@@ -31,6 +31,14 @@ target_link_libraries(test_klu PRIVATE libttb)
 target_include_directories(test_klu PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib)
 add_test(NAME runtime_klu COMMAND test_klu)
 
+# Newmark's Newton matrix on a track solved as a low-rank change of a kept
+# factorisation (ttb_lowrank.h, internal) against a dense LU.
+add_executable(test_lowrank test_lowrank.c)
+set_target_properties(test_lowrank PROPERTIES C_EXTENSIONS OFF)
+target_link_libraries(test_lowrank PRIVATE libttb)
+target_include_directories(test_lowrank PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib)
+add_test(NAME runtime_lowrank COMMAND test_lowrank)
+
 # Stands in for ttbgen in the registry and command-line tests.
 configure_file(fake_ttbgen.sh.in "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh" @ONLY)
 file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"

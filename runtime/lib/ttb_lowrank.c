@@ -1,0 +1,207 @@
+/*
+ * ttb_lowrank.c: A = A0 + E_R D E_C^T solved by Woodbury's identity on A0's
+ * kept factorisation (ttb_lowrank.h for the mathematics).
+ *
+ * R and C are found entry by entry, a[p] != a0[p] (an entry computed from
+ * the same numbers the same way is bitwise the same; one that differs by
+ * rounding only costs a row and a column more). The W columns live in slots
+ * of n doubles, one per row, 3/2 max_rank of them: a row leaving R keeps its
+ * slot until a new row needs one (the oldest unused is taken), so a wheel
+ * that stays on an element costs no solve and the vehicle's rows are solved
+ * once a reference.
+ */
+#include "ttb_lowrank.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "ttb_dense.h"
+#include "ttb_status.h"
+#include "ttb_stepper.h"
+
+struct ttb_lowrank {
+  ttb_klu *klu;
+  int n, max_rank, nslot, have_ref;
+  const int *colptr, *row;
+  double *a0;          /* the reference's entries */
+  int *rpos, *cpos;    /* n each: a row's place in R, a column's in C, or -1 */
+  int *R, *C, r, c;    /* the change's rows and columns */
+  double *D, *wc, *cap, *capscale, *g, *t; /* D (r x c), W[C, :] (c x r), Cap (c x c) */
+  int *piv;
+  double *W;           /* nslot columns of n: A0^-1 e_i */
+  int *slot_row;       /* nslot: the row i of the slot's column, -1 */
+  int *slot_of;        /* n: the slot holding row i's column, -1 */
+  int *rslot;          /* max_rank: the slot of R_l */
+  long *stamp, clock, unit_solves;
+};
+
+int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, const int *colptr,
+                       const int *row, int max_rank) {
+  ttb_lowrank *lr = calloc(1, sizeof *lr);
+  const size_t k = (size_t)max_rank, nn = (size_t)n, ns = k + k / 2;
+  *out = NULL;
+  if (!lr) return TTB_ENOMEM;
+  lr->klu = klu, lr->n = n, lr->colptr = colptr, lr->row = row;
+  lr->max_rank = max_rank, lr->nslot = (int)ns;
+  lr->a0 = malloc(sizeof(double) * ((size_t)colptr[n] + 1));
+  lr->rpos = malloc(sizeof(int) * (3 * nn + 2 * k + ns + k));
+  lr->D = malloc(sizeof(double) * (3 * k * k + 3 * k + ns * nn));
+  lr->stamp = calloc(ns, sizeof(long));
+  if (!lr->a0 || !lr->rpos || !lr->D || !lr->stamp) {
+    ttb_lowrank_free(lr);
+    return TTB_ENOMEM;
+  }
+  lr->cpos = lr->rpos + nn;
+  lr->slot_of = lr->cpos + nn;
+  lr->R = lr->slot_of + nn;
+  lr->C = lr->R + k;
+  lr->slot_row = lr->C + k;
+  lr->rslot = lr->slot_row + ns;
+  lr->piv = malloc(sizeof(int) * (k + 1));
+  if (!lr->piv) {
+    ttb_lowrank_free(lr);
+    return TTB_ENOMEM;
+  }
+  lr->wc = lr->D + k * k;
+  lr->cap = lr->wc + k * k;
+  lr->capscale = lr->cap + k * k;
+  lr->g = lr->capscale + k;
+  lr->t = lr->g + k;
+  lr->W = lr->t + k;
+  for (size_t i = 0; i < nn; i++) lr->rpos[i] = lr->cpos[i] = lr->slot_of[i] = -1;
+  for (size_t s = 0; s < ns; s++) lr->slot_row[s] = -1;
+  *out = lr;
+  return 0;
+}
+
+/* R and C emptied (their marks cleared). */
+static void clear_change(ttb_lowrank *lr) {
+  for (int l = 0; l < lr->r; l++) lr->rpos[lr->R[l]] = -1;
+  for (int l = 0; l < lr->c; l++) lr->cpos[lr->C[l]] = -1;
+  lr->r = lr->c = 0;
+}
+
+int ttb_lowrank_reference(ttb_lowrank *lr, const double *a, double rtol, int *singular_col) {
+  int rc;
+  clear_change(lr);
+  for (int s = 0; s < lr->nslot; s++) /* every kept solve was A0's */
+    if (lr->slot_row[s] >= 0) lr->slot_of[lr->slot_row[s]] = -1, lr->slot_row[s] = -1;
+  memcpy(lr->a0, a, sizeof(double) * (size_t)lr->colptr[lr->n]);
+  rc = ttb_klu_factor(lr->klu, a, rtol, singular_col);
+  lr->have_ref = rc == 0;
+  return rc;
+}
+
+/* Index i into the list L (its place in pos), unless there; 1 when L is full. */
+static int mark(int *pos, int *L, int *len, int max, int i) {
+  if (pos[i] >= 0) return 0;
+  if (*len == max) return 1;
+  pos[i] = *len;
+  L[(*len)++] = i;
+  return 0;
+}
+
+/* The slot of row i's column A0^-1 e_i, solved when it is not kept: the
+   oldest slot of a row outside R is taken (there is one: nslot > max_rank). */
+static int slot_for(ttb_lowrank *lr, int i) {
+  int s = lr->slot_of[i], best = -1;
+  if (s < 0) {
+    for (int k = 0; k < lr->nslot; k++) {
+      int ri = lr->slot_row[k];
+      if (ri >= 0 && lr->rpos[ri] >= 0) continue;
+      if (best < 0 || lr->stamp[k] < lr->stamp[best]) best = k;
+      if (ri < 0) break;
+    }
+    s = best;
+    if (lr->slot_row[s] >= 0) lr->slot_of[lr->slot_row[s]] = -1;
+    double *w = lr->W + (size_t)s * lr->n;
+    memset(w, 0, sizeof(double) * (size_t)lr->n);
+    w[i] = 1.0;
+    ttb_klu_solve(lr->klu, w);
+    lr->unit_solves++;
+    lr->slot_row[s] = i, lr->slot_of[i] = s;
+  }
+  lr->stamp[s] = ++lr->clock;
+  return s;
+}
+
+int ttb_lowrank_update(ttb_lowrank *lr, const double *a, double rtol) {
+  const int n = lr->n, *cp = lr->colptr, *row = lr->row;
+  int j, p, l, k, r, c;
+  clear_change(lr);
+  if (!lr->have_ref) return 1;
+  for (j = 0; j < n; j++)
+    for (p = cp[j]; p < cp[j + 1]; p++)
+      if (a[p] != lr->a0[p] && (mark(lr->rpos, lr->R, &lr->r, lr->max_rank, row[p]) ||
+                                mark(lr->cpos, lr->C, &lr->c, lr->max_rank, j))) {
+        clear_change(lr);
+        return 1;
+      }
+  r = lr->r, c = lr->c;
+  if (!r) return 0;
+  for (l = 0; l < r; l++) lr->rslot[l] = slot_for(lr, lr->R[l]);
+  memset(lr->D, 0, sizeof(double) * (size_t)r * c);
+  for (k = 0; k < c; k++)
+    for (j = lr->C[k], p = cp[j]; p < cp[j + 1]; p++)
+      if (a[p] != lr->a0[p]) lr->D[lr->rpos[row[p]] + (size_t)k * r] = a[p] - lr->a0[p];
+  for (l = 0; l < r; l++) { /* W[C, :], column-major c x r */
+    const double *w = lr->W + (size_t)lr->rslot[l] * n;
+    for (k = 0; k < c; k++) lr->wc[k + (size_t)l * c] = w[lr->C[k]];
+  }
+  for (k = 0; k < c; k++) { /* Cap = I + W[C, :] D, column k */
+    double *col = lr->cap + (size_t)k * c, big = 0.0;
+    for (int i = 0; i < c; i++) col[i] = i == k;
+    for (l = 0; l < r; l++) {
+      const double d = lr->D[l + (size_t)k * r], *w = lr->wc + (size_t)l * c;
+      if (d != 0.0)
+        for (int i = 0; i < c; i++) col[i] += w[i] * d;
+    }
+    for (int i = 0; i < c; i++) big = col[i] > big ? col[i] : -col[i] > big ? -col[i] : big;
+    lr->capscale[k] = big;
+  }
+  if (ttb_lu_factor(c, lr->cap, lr->piv, lr->capscale, rtol) < 0) return 0;
+  clear_change(lr);
+  return 1;
+}
+
+/* b -= sum_l t_l W_l over the slots of R. */
+TTB_STATE_LOOPS
+static void subtract_columns(const ttb_lowrank *lr, const double *t, double *b) {
+  const int n = lr->n, r = lr->r;
+  int l = 0, i;
+  for (; l + 4 <= r; l += 4) {
+    const double *w0 = lr->W + (size_t)lr->rslot[l] * n, *w1 = lr->W + (size_t)lr->rslot[l + 1] * n,
+                 *w2 = lr->W + (size_t)lr->rslot[l + 2] * n,
+                 *w3 = lr->W + (size_t)lr->rslot[l + 3] * n;
+    const double t0 = t[l], t1 = t[l + 1], t2 = t[l + 2], t3 = t[l + 3];
+    for (i = 0; i < n; i++) b[i] -= t0 * w0[i] + t1 * w1[i] + t2 * w2[i] + t3 * w3[i];
+  }
+  for (; l < r; l++) {
+    const double *w = lr->W + (size_t)lr->rslot[l] * n, tl = t[l];
+    for (i = 0; i < n; i++) b[i] -= tl * w[i];
+  }
+}
+
+void ttb_lowrank_solve(ttb_lowrank *lr, double *b) {
+  const int r = lr->r, c = lr->c;
+  ttb_klu_solve(lr->klu, b);
+  if (!r) return;
+  for (int k = 0; k < c; k++) lr->g[k] = b[lr->C[k]];
+  ttb_lu_solve(c, lr->cap, lr->piv, lr->g);
+  for (int l = 0; l < r; l++) {
+    double s = 0.0;
+    for (int k = 0; k < c; k++) s += lr->D[l + (size_t)k * r] * lr->g[k];
+    lr->t[l] = s;
+  }
+  subtract_columns(lr, lr->t, b);
+}
+
+void ttb_lowrank_stats(const ttb_lowrank *lr, int *rows, int *cols, long *unit_solves) {
+  *rows = lr->r, *cols = lr->c, *unit_solves = lr->unit_solves;
+}
+
+void ttb_lowrank_free(ttb_lowrank *lr) {
+  if (!lr) return;
+  free(lr->a0), free(lr->rpos), free(lr->D), free(lr->stamp), free(lr->piv);
+  free(lr);
+}
