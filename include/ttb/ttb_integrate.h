@@ -60,11 +60,15 @@ int ttb_stepper_adaptive(const ttb_stepper_type *s);
 /* bdf's default highest order: BDF2, the highest A-stable one (ttb_bdf.c). */
 #define TTB_BDF_ORDER 2
 
-/* The linear solver of bdf's Newton iterations, for the matrix I - gamma J. */
+/* The linear solver of the Newton iterations: bdf's, for the matrix I - gamma J;
+   newmark's and hht's (ttb_newmark.c), auto or sparse. */
 typedef enum ttb_linear_solver {
-  TTB_LINEAR_AUTO = 0, /* dense for small systems or without a Jacobian, else sparse */
+  TTB_LINEAR_AUTO = 0, /* bdf: dense for small systems or without a Jacobian, else sparse;
+                          newmark, hht: from 200 coordinates a kept factorisation and the
+                          Jacobian's low-rank change (ttb_lowrank.h), else sparse */
   TTB_LINEAR_DENSE,    /* LU with partial pivoting (J by differences without a Jacobian) */
-  TTB_LINEAR_SPARSE    /* KLU (SuiteSparse) over the Jacobian's sparsity */
+  TTB_LINEAR_SPARSE    /* KLU (SuiteSparse) over the Jacobian's sparsity (newmark, hht:
+                          refactorised when the iteration slows) */
 } ttb_linear_solver;
 
 /* The solver called name ("auto", "dense", "sparse"); -1 for another name. */
@@ -105,7 +109,7 @@ typedef struct ttb_integrate_opts {
   long max_steps;   /* attempted steps, accepted or not (bdf: taken); 0 = the
                        method's default (ttb_integrate_max_steps) */
   int pi_control;   /* dopri5: 1 = PI step-size control, 0 = standard control */
-  ttb_linear_solver linear_solver; /* bdf */
+  ttb_linear_solver linear_solver; /* bdf, newmark, hht */
   int max_order;    /* bdf: highest order 1 .. 5; 0 = TTB_BDF_ORDER */
   double hht_alpha; /* hht: alpha in [-1/3, 0], TTB_HHT_ALPHA by default */
   double out_dt;    /* output every out_dt from t0 (the stepper's dense output

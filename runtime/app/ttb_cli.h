@@ -34,7 +34,10 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
   "                     omega_max the fastest mode about the initial state (ttb modes)\n"  \
   "  --rtol R --atol A  dopri5 and bdf tolerances; how exactly newmark and hht solve\n"  \
   "                     each step (default 1e-6, 1e-9)\n"                                  \
-  "  --linear-solver S  bdf's Newton solves: auto (default), dense or sparse (KLU)\n"    \
+  "  --linear-solver S  the Newton solves: bdf's auto (default), dense or sparse (KLU);\n" \
+  "                     newmark's and hht's auto (default: from 200 coordinates one kept\n" \
+  "                     KLU factorisation and the Jacobian's low-rank change, Woodbury)\n" \
+  "                     or sparse (KLU refactorised when the iteration slows)\n"        \
   "  --max-order Q      bdf's highest order, 1 to 5 (default 2, A-stable)\n"            \
   "  --hht-alpha A      hht's alpha, -1/3 (most damping) to 0 (newmark; default -0.05)\n" \
   "  --max-steps N      the step limit (default 1e6 for dopri5 and bdf, whose steps a\n"  \

@@ -383,6 +383,11 @@ int ttb_integrate_check(const ttb_integrate_opts *o, ttb_error *err) {
   if (o->max_order < 0 || o->max_order > 5)
     return ttb_fail(err, TTB_EINVAL, "method bdf: order %d is not 1 to 5 (--max-order)",
                     o->max_order);
+  if ((o->method == ttb_newmark || o->method == ttb_hht) && o->linear_solver == TTB_LINEAR_DENSE)
+    return ttb_fail(err, TTB_EINVAL,
+                    "method %s solves by KLU: --linear-solver auto (a kept factorisation and "
+                    "low-rank changes from 200 coordinates) or sparse (refactorised), not dense",
+                    o->method->name);
   if (o->method == ttb_hht && !(o->hht_alpha >= TTB_HHT_ALPHA_MIN && o->hht_alpha <= 0.0))
     return ttb_fail(err, TTB_EINVAL,
                     "method hht: alpha %g is not in [-1/3, 0] (--hht-alpha; -1/3 damps most, 0 "

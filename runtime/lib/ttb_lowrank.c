@@ -2,9 +2,7 @@
  * ttb_lowrank.c: A = A0 + E_R D E_C^T solved by Woodbury's identity on A0's
  * kept factorisation (ttb_lowrank.h for the mathematics).
  *
- * R and C are found entry by entry, a[p] != a0[p] (an entry computed from
- * the same numbers the same way is bitwise the same; one that differs by
- * rounding only costs a row and a column more). The W columns live in slots
+ * The W columns live in slots
  * of n doubles, one per row, 3/2 max_rank of them: a row leaving R keeps its
  * slot until a new row needs one (the oldest unused is taken), so a wheel
  * that stays on an element costs no solve and the vehicle's rows are solved
@@ -22,8 +20,6 @@
 struct ttb_lowrank {
   ttb_klu *klu;
   int n, max_rank, nslot, have_ref;
-  const int *colptr, *row;
-  double *a0;          /* the reference's entries */
   int *rpos, *cpos;    /* n each: a row's place in R, a column's in C, or -1 */
   int *R, *C, r, c;    /* the change's rows and columns */
   double *D, *wc, *cap, *capscale, *g, *t; /* D (r x c), W[C, :] (c x r), Cap (c x c) */
@@ -35,19 +31,17 @@ struct ttb_lowrank {
   long *stamp, clock, unit_solves;
 };
 
-int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, const int *colptr,
-                       const int *row, int max_rank) {
+int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, int max_rank) {
   ttb_lowrank *lr = calloc(1, sizeof *lr);
   const size_t k = (size_t)max_rank, nn = (size_t)n, ns = k + k / 2;
   *out = NULL;
   if (!lr) return TTB_ENOMEM;
-  lr->klu = klu, lr->n = n, lr->colptr = colptr, lr->row = row;
+  lr->klu = klu, lr->n = n;
   lr->max_rank = max_rank, lr->nslot = (int)ns;
-  lr->a0 = malloc(sizeof(double) * ((size_t)colptr[n] + 1));
   lr->rpos = malloc(sizeof(int) * (3 * nn + 2 * k + ns + k));
   lr->D = malloc(sizeof(double) * (3 * k * k + 3 * k + ns * nn));
   lr->stamp = calloc(ns, sizeof(long));
-  if (!lr->a0 || !lr->rpos || !lr->D || !lr->stamp) {
+  if (!lr->rpos || !lr->D || !lr->stamp) {
     ttb_lowrank_free(lr);
     return TTB_ENOMEM;
   }
@@ -86,7 +80,6 @@ int ttb_lowrank_reference(ttb_lowrank *lr, const double *a, double rtol, int *si
   clear_change(lr);
   for (int s = 0; s < lr->nslot; s++) /* every kept solve was A0's */
     if (lr->slot_row[s] >= 0) lr->slot_of[lr->slot_row[s]] = -1, lr->slot_row[s] = -1;
-  memcpy(lr->a0, a, sizeof(double) * (size_t)lr->colptr[lr->n]);
   rc = ttb_klu_factor(lr->klu, a, rtol, singular_col);
   lr->have_ref = rc == 0;
   return rc;
@@ -125,38 +118,35 @@ static int slot_for(ttb_lowrank *lr, int i) {
   return s;
 }
 
-int ttb_lowrank_update(ttb_lowrank *lr, const double *a, double rtol) {
-  const int n = lr->n, *cp = lr->colptr, *row = lr->row;
-  int j, p, l, k, r, c;
+int ttb_lowrank_update(ttb_lowrank *lr, int nchange, const int *row, const int *col,
+                       const double *delta, double rtol) {
+  int e, l, k, r, c;
   clear_change(lr);
   if (!lr->have_ref) return 1;
-  for (j = 0; j < n; j++)
-    for (p = cp[j]; p < cp[j + 1]; p++)
-      if (a[p] != lr->a0[p] && (mark(lr->rpos, lr->R, &lr->r, lr->max_rank, row[p]) ||
-                                mark(lr->cpos, lr->C, &lr->c, lr->max_rank, j))) {
-        clear_change(lr);
-        return 1;
-      }
+  for (e = 0; e < nchange; e++)
+    if (mark(lr->rpos, lr->R, &lr->r, lr->max_rank, row[e]) ||
+        mark(lr->cpos, lr->C, &lr->c, lr->max_rank, col[e])) {
+      clear_change(lr);
+      return 1;
+    }
   r = lr->r, c = lr->c;
   if (!r) return 0;
   for (l = 0; l < r; l++) lr->rslot[l] = slot_for(lr, lr->R[l]);
   memset(lr->D, 0, sizeof(double) * (size_t)r * c);
-  for (k = 0; k < c; k++)
-    for (j = lr->C[k], p = cp[j]; p < cp[j + 1]; p++)
-      if (a[p] != lr->a0[p]) lr->D[lr->rpos[row[p]] + (size_t)k * r] = a[p] - lr->a0[p];
+  for (e = 0; e < nchange; e++) lr->D[lr->rpos[row[e]] + (size_t)lr->cpos[col[e]] * r] += delta[e];
   for (l = 0; l < r; l++) { /* W[C, :], column-major c x r */
-    const double *w = lr->W + (size_t)lr->rslot[l] * n;
+    const double *w = lr->W + (size_t)lr->rslot[l] * lr->n;
     for (k = 0; k < c; k++) lr->wc[k + (size_t)l * c] = w[lr->C[k]];
   }
   for (k = 0; k < c; k++) { /* Cap = I + W[C, :] D, column k */
-    double *col = lr->cap + (size_t)k * c, big = 0.0;
-    for (int i = 0; i < c; i++) col[i] = i == k;
+    double *cl = lr->cap + (size_t)k * c, big = 0.0;
+    for (int i = 0; i < c; i++) cl[i] = i == k;
     for (l = 0; l < r; l++) {
       const double d = lr->D[l + (size_t)k * r], *w = lr->wc + (size_t)l * c;
       if (d != 0.0)
-        for (int i = 0; i < c; i++) col[i] += w[i] * d;
+        for (int i = 0; i < c; i++) cl[i] += w[i] * d;
     }
-    for (int i = 0; i < c; i++) big = col[i] > big ? col[i] : -col[i] > big ? -col[i] : big;
+    for (int i = 0; i < c; i++) big = cl[i] > big ? cl[i] : -cl[i] > big ? -cl[i] : big;
     lr->capscale[k] = big;
   }
   if (ttb_lu_factor(c, lr->cap, lr->piv, lr->capscale, rtol) < 0) return 0;
@@ -202,6 +192,6 @@ void ttb_lowrank_stats(const ttb_lowrank *lr, int *rows, int *cols, long *unit_s
 
 void ttb_lowrank_free(ttb_lowrank *lr) {
   if (!lr) return;
-  free(lr->a0), free(lr->rpos), free(lr->D), free(lr->stamp), free(lr->piv);
+  free(lr->rpos), free(lr->D), free(lr->stamp), free(lr->piv);
   free(lr);
 }

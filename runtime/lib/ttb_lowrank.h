@@ -25,21 +25,23 @@
 
 typedef struct ttb_lowrank ttb_lowrank;
 
-/* For matrices of the pattern colptr[n + 1], row[colptr[n]] (kept by the
-   caller, as klu's, analysed on it), changes of at most max_rank rows and
-   columns: 0 or TTB_ENOMEM. */
-int ttb_lowrank_create(ttb_lowrank **lr, ttb_klu *klu, int n, const int *colptr,
-                       const int *row, int max_rank);
+/* For n x n matrices factorised by klu (analysed on their pattern), changes
+   of at most max_rank rows and columns: 0 or TTB_ENOMEM. */
+int ttb_lowrank_create(ttb_lowrank **lr, ttb_klu *klu, int n, int max_rank);
 
-/* A0 = A = a (entries in the pattern's order), factorised: ttb_klu_factor's
+/* A0 = A = a (entries in klu's pattern's order), factorised: ttb_klu_factor's
    returns. */
 int ttb_lowrank_reference(ttb_lowrank *lr, const double *a, double rtol, int *singular_col);
 
-/* A = a for the solves that follow: 0; 1 when A differs from A0 in more
-   than max_rank rows or columns, when its capacitance matrix is singular
+/* A = A0 + the nchange entries (row[k], col[k], delta[k]) (a place that
+   repeats adds up) for the solves that follow: 0; 1 when they span more
+   than max_rank rows or columns, when the capacitance matrix is singular
    (pivot test rtol) or before the first reference (A0 is then to be
-   renewed, by ttb_lowrank_reference); TTB_ENOMEM. */
-int ttb_lowrank_update(ttb_lowrank *lr, const double *a, double rtol);
+   renewed, by ttb_lowrank_reference). The caller finds the change (the
+   entries that differ from A0's, in ttb_newmark.c those of the system's
+   Jacobian that differ from the reference's). */
+int ttb_lowrank_update(ttb_lowrank *lr, int nchange, const int *row, const int *col,
+                       const double *delta, double rtol);
 
 /* b := A^-1 b with the last update's A. */
 void ttb_lowrank_solve(ttb_lowrank *lr, double *b);

@@ -103,6 +103,10 @@ typedef struct newmark {
   ttb_klu *klu;
   ttb_lowrank *lr;          /* J as a change of a kept factorisation; NULL: modified Newton */
   int lr_misses;            /* Jacobians in a row that changed in too many rows or columns */
+  double *jv_ref;           /* with lr: the system's Jacobian at the kept factorisation, */
+  int *jcol;                /* J's column of each of its entries, */
+  int *chg_row, *chg_col;   /* the change of J from the kept one (ttb_lowrank_update) */
+  double *chg_val;
   int *colptr, *row, *diag; /* J's pattern (nq x nq) and its diagonal's places */
   int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
   double *jv, *jval;        /* the system's Jacobian, J */
@@ -153,12 +157,50 @@ static int build_pattern(newmark *m, const ttb_sparsity *sp) {
 static void free_state(newmark *m) {
   if (!m) return;
   ttb_lowrank_free(m->lr);
+  free(m->jv_ref);
+  free(m->jcol);
   ttb_klu_free(m->klu);
   free(m->colptr);
   free(m->pos);
   free(m->jv);
   free(m->a);
   free(m);
+}
+
+/* The low-rank solve's state, for a system of njv Jacobian entries. */
+static int lowrank_begin(newmark *m, int njv) {
+  const int nq = m->nq, nj = m->colptr[nq];
+  int j, k;
+  if (ttb_lowrank_create(&m->lr, m->klu, nq, nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK))
+    return TTB_ENOMEM;
+  m->jv_ref = malloc(sizeof(double) * 2 * ((size_t)njv + 1));
+  m->jcol = malloc(sizeof(int) * ((size_t)nj + 2 * (size_t)njv + 1));
+  if (!m->jv_ref || !m->jcol) return TTB_ENOMEM;
+  m->chg_val = m->jv_ref + njv + 1;
+  m->chg_row = m->jcol + nj;
+  m->chg_col = m->chg_row + njv;
+  for (j = 0; j < nq; j++)
+    for (k = m->colptr[j]; k < m->colptr[j + 1]; k++) m->jcol[k] = j;
+  return 0;
+}
+
+/* The entries from..to of the system's Jacobian that differ from the kept
+   one's, as changes of J (their coefficient c in J, cq or cv), appended
+   after the n found; bitwise-equal blocks of CHUNK are passed at once. */
+#define CHUNK 32
+static int jac_change(newmark *m, int from, int to, double c, int n) {
+  const double *jv = m->jv, *ref = m->jv_ref;
+  for (int k0 = from; k0 < to; k0 += CHUNK) {
+    const int k1 = k0 + CHUNK < to ? k0 + CHUNK : to;
+    if (!memcmp(jv + k0, ref + k0, sizeof(double) * (size_t)(k1 - k0))) continue;
+    for (int k = k0; k < k1; k++)
+      if (jv[k] != ref[k] && m->pos[k] >= 0) {
+        m->chg_row[n] = m->row[m->pos[k]];
+        m->chg_col[n] = m->jcol[m->pos[k]];
+        m->chg_val[n++] = -c * (jv[k] - ref[k]);
+      }
+  }
+  return n;
 }
 
 static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
@@ -224,11 +266,9 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
                     "pattern (%d x %d, %d entries)%s", label, o->method->name, nq, nq, nnz,
                     rc == TTB_ENOMEM ? ": out of memory" : "");
   }
-  if (nq >= LOWRANK_MIN_NQ &&
-      ttb_lowrank_create(&m->lr, m->klu, nq, m->colptr, m->row,
-                         nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK)) {
+  if (nq >= LOWRANK_MIN_NQ && o->linear_solver == TTB_LINEAR_AUTO && (rc = lowrank_begin(m, njv))) {
     free_state(m);
-    return ttb_fail(err, TTB_ENOMEM, "%s: out of memory for method %s", label, o->method->name);
+    return ttb_fail(err, rc, "%s: out of memory for method %s", label, o->method->name);
   }
   e->state = m;
   return 0;
@@ -415,6 +455,22 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
     e->t = t;
     return TTB_EMODEL;
   }
+  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
+  m->refresh = 0;
+  m->age = 0;
+  if (m->lr && hj == m->h_fact) {
+    const int nq = m->nq, mid = sp->colind[nq];
+    int n = jac_change(m, 0, mid, cq, 0); /* the columns of q, then of q' */
+    n = jac_change(m, mid, sp->colind[s->nx], cv, n);
+    if (!ttb_lowrank_update(m->lr, n, m->chg_row, m->chg_col, m->chg_val, PIVOT_RTOL)) {
+      m->lr_misses = 0;
+      return 0;
+    }
+    if (++m->lr_misses >= LOWRANK_MISSES) { /* not low-rank: modified Newton from here */
+      ttb_lowrank_free(m->lr);
+      m->lr = NULL;
+    }
+  }
   memset(m->jval, 0, sizeof(double) * (size_t)m->colptr[m->nq]);
   for (j = 0; j < m->nq; j++) m->jval[m->diag[j]] = 1.0;
   for (j = 0; j < s->nx; j++) {
@@ -422,19 +478,7 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
     for (k = sp->colind[j]; k < sp->colind[j + 1]; k++)
       if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
   }
-  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
-  m->refresh = 0;
-  m->age = 0;
-  if (m->lr) {
-    if (!ttb_lowrank_update(m->lr, m->jval, PIVOT_RTOL)) {
-      m->lr_misses = 0;
-      return 0;
-    }
-    if (m->h_fact > 0.0 && ++m->lr_misses >= LOWRANK_MISSES) { /* not low-rank: modified Newton */
-      ttb_lowrank_free(m->lr);
-      m->lr = NULL;
-    }
-  }
+  if (m->lr) memcpy(m->jv_ref, m->jv, sizeof(double) * (size_t)sp->colind[s->nx]);
   e->nsetup++;
   m->h_fact = hj;
   rc = m->lr ? ttb_lowrank_reference(m->lr, m->jval, PIVOT_RTOL, &col)

@@ -8,13 +8,13 @@
 #include "ttb_integrate.h"
 #include "ttb_system.h"
 
-/* The loops over the state that every step runs, compiled also for AVX2 and
+/* The loops over the state that every step runs, compiled also for AVX-512 and AVX2 and
    picked when the program loads (GCC's function multiversioning): the same
    operations in wider registers, so the same results, faster where the
    processor has them. No FMA: contracting a * b + c would round differently,
    and results would change from one processor to another. */
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define TTB_STATE_LOOPS __attribute__((target_clones("avx2", "default")))
+#define TTB_STATE_LOOPS __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define TTB_STATE_LOOPS
 #endif

@@ -81,6 +81,17 @@ static double error_against_dense(const mat *m, const double *b, const double *x
   return err / big;
 }
 
+/* ttb_lowrank_update with the entries of m that differ from ref's. */
+static int update(ttb_lowrank *lr, const mat *m, const double *ref) {
+  static int row[N * N], col[N * N];
+  static double delta[N * N];
+  int j, p, n = 0;
+  for (j = 0; j < N; j++)
+    for (p = m->colptr[j]; p < m->colptr[j + 1]; p++)
+      if (m->v[p] != ref[p]) row[n] = m->row[p], col[n] = j, delta[n++] = m->v[p] - ref[p];
+  return ttb_lowrank_update(lr, n, row, col, delta, 1e-12);
+}
+
 static double solve_error(ttb_lowrank *lr, const mat *m) {
   double b[N], x[N];
   int i;
@@ -91,25 +102,27 @@ static double solve_error(ttb_lowrank *lr, const mat *m) {
 
 int main(void) {
   static mat m;
+  static double ref[N * N];
   ttb_klu *klu = NULL;
   ttb_lowrank *lr = NULL;
   int col, r, c;
   long unit, unit_before;
   pattern(&m);
   CHECK_INT(ttb_klu_analyze(&klu, N, m.colptr, m.row), 0);
-  CHECK_INT(ttb_lowrank_create(&lr, klu, N, m.colptr, m.row, 16), 0);
+  CHECK_INT(ttb_lowrank_create(&lr, klu, N, 16), 0);
 
   values(&m, 20, 2.0);
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 1); /* no reference yet */
+  CHECK_INT(update(lr, &m, ref), 1); /* no reference yet */
   CHECK_INT(ttb_lowrank_reference(lr, m.v, 1e-12, &col), 0);
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0); /* A = A0: no change */
+  memcpy(ref, m.v, sizeof ref);
+  CHECK_INT(update(lr, &m, ref), 0); /* A = A0: no change */
   ttb_lowrank_stats(lr, &r, &c, &unit);
   CHECK_INT(r, 0);
   CHECK_INT(c, 0);
   CHECK_NEAR(solve_error(lr, &m), 0.0, 1e-13);
 
   values(&m, 20, 3.5); /* the contact stiffer: the vehicle and 3 chain rows and columns */
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0);
+  CHECK_INT(update(lr, &m, ref), 0);
   ttb_lowrank_stats(lr, &r, &c, &unit);
   CHECK_INT(r, NV + 3);
   CHECK_INT(c, NV + 3);
@@ -117,7 +130,7 @@ int main(void) {
   CHECK_NEAR(solve_error(lr, &m), 0.0, 1e-12);
 
   values(&m, 21, 3.0); /* the wheel a place on: one row new */
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0);
+  CHECK_INT(update(lr, &m, ref), 0);
   ttb_lowrank_stats(lr, &r, &c, &unit);
   CHECK_INT(r, NV + 4);
   CHECK_INT(unit, NV + 4);
@@ -125,20 +138,21 @@ int main(void) {
 
   values(&m, 60, 3.0); /* far away: the old place and the new, 3 unit solves more */
   unit_before = unit;
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0);
+  CHECK_INT(update(lr, &m, ref), 0);
   ttb_lowrank_stats(lr, &r, &c, &unit);
   CHECK_INT(r, NV + 6);
   CHECK_INT(unit - unit_before, 3);
   CHECK_NEAR(solve_error(lr, &m), 0.0, 1e-12);
 
   values(&m, 0, 0.0); /* the wheel off the track: the vehicle apart, its rows still changed */
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0);
+  CHECK_INT(update(lr, &m, ref), 0);
   CHECK_NEAR(solve_error(lr, &m), 0.0, 1e-12);
 
   for (int i = 0; i < N * N; i++) m.v[i] *= 1.5; /* every entry: beyond the bound of 16 */
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 1);
+  CHECK_INT(update(lr, &m, ref), 1);
   CHECK_INT(ttb_lowrank_reference(lr, m.v, 1e-12, &col), 0);
-  CHECK_INT(ttb_lowrank_update(lr, m.v, 1e-12), 0);
+  memcpy(ref, m.v, sizeof ref);
+  CHECK_INT(update(lr, &m, ref), 0);
   ttb_lowrank_stats(lr, &r, &c, &unit);
   CHECK_INT(r, 0);
   CHECK_NEAR(solve_error(lr, &m), 0.0, 1e-13);

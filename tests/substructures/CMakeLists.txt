@@ -10,6 +10,13 @@ add_test(NAME substructure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(substructure_cli PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+# newmark and hht on a finite-element track: the kept factorisation with
+# low-rank changes (--linear-solver auto) against refactorised KLU (sparse).
+add_test(NAME substructure_newmark_paths
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/newmark_paths.sh $<TARGET_FILE:ttb>
+    ${CMAKE_CURRENT_BINARY_DIR}/newmark_paths ${CMAKE_SOURCE_DIR}/models)
+set_tests_properties(substructure_newmark_paths PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 add_executable(test_fe_track3d test_fe_track3d.c)
 target_link_libraries(test_fe_track3d PRIVATE ttb_app)
 target_include_directories(test_fe_track3d PRIVATE ${CMAKE_SOURCE_DIR}/tests)
