@@ -38,7 +38,7 @@ int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, int max_rank) {
   if (!lr) return TTB_ENOMEM;
   lr->klu = klu, lr->n = n;
   lr->max_rank = max_rank, lr->nslot = (int)ns;
-  lr->rpos = malloc(sizeof(int) * (3 * nn + 2 * k + ns + k));
+  lr->rpos = malloc(sizeof(int) * (3 * nn + 4 * k + ns + 1));
   lr->D = malloc(sizeof(double) * (3 * k * k + 3 * k + ns * nn));
   lr->stamp = calloc(ns, sizeof(long));
   if (!lr->rpos || !lr->D || !lr->stamp) {
@@ -51,11 +51,7 @@ int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, int max_rank) {
   lr->C = lr->R + k;
   lr->slot_row = lr->C + k;
   lr->rslot = lr->slot_row + ns;
-  lr->piv = malloc(sizeof(int) * (k + 1));
-  if (!lr->piv) {
-    ttb_lowrank_free(lr);
-    return TTB_ENOMEM;
-  }
+  lr->piv = lr->rslot + k;
   lr->wc = lr->D + k * k;
   lr->cap = lr->wc + k * k;
   lr->capscale = lr->cap + k * k;
@@ -192,6 +188,6 @@ void ttb_lowrank_stats(const ttb_lowrank *lr, int *rows, int *cols, long *unit_s
 
 void ttb_lowrank_free(ttb_lowrank *lr) {
   if (!lr) return;
-  free(lr->rpos), free(lr->D), free(lr->stamp), free(lr->piv);
+  free(lr->rpos), free(lr->D), free(lr->stamp);
   free(lr);
 }

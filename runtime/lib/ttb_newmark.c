@@ -26,7 +26,28 @@
  * Newton's iteration on R uses J = I - (1 + alpha)(beta h^2 A_q +
  * gamma h A_v), A_q = da/dq and A_v = da/dv the lower blocks of the
  * system's sparse Jacobian, J factorised by KLU (ttb_klu.h) over the union
- * of the two blocks' patterns and the diagonal. The factorisation is kept
+ * of the two blocks' patterns and the diagonal. It is solved in one of two
+ * ways (o->linear_solver).
+ *
+ * Low-rank (auto, from LOWRANK_MIN_NQ = 200 coordinates): a model with a
+ * finite-element substructure has a J that is constant but for a few rows
+ * and columns, the vehicle's and the DOFs under the wheels (the linear
+ * block's I + cq Minv K + cv Minv C does not change with a fixed step). J0,
+ * the first step's, is factorised once; every step takes a fresh Jacobian
+ * at its predictor, finds the entries in which it differs from J0's (blocks
+ * of the system's Jacobian bitwise equal to the kept copy skipped at once,
+ * jac_change) and solves J = J0 + E_R D E_C^T by Woodbury's identity
+ * (ttb_lowrank.h): exact Newton with no refactorisation, the unit solves
+ * J0^-1 e_i of the rows under a wheel kept until the wheel has passed.
+ * While h is within STEP_RTOL of J0's step, J is built with J0's step, so
+ * that the constant entries stay bitwise equal. A change in more than
+ * LOWRANK_RANK = 128 (or nq / 4) rows or columns, a singular capacitance
+ * matrix or a new step size renews J0 at the current J; LOWRANK_MISSES = 2
+ * renewals in a row for the rank (a model whose Jacobian moves everywhere,
+ * as a wheel over a modal bridge's every mode) turn the run over to the
+ * second way. models/fe_coach.lua: 11 430 rhs calls, 2 factorisations.
+ *
+ * Refactorised (sparse, and below 200 coordinates): the factorisation is kept
  * from step to step (modified Newton) and redone, with a new Jacobian, when
  * the step size changes (the last step, shorter), when the iteration
  * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
@@ -38,7 +59,7 @@
  * models/fe_coach.lua 14 % of the rhs calls). An in-step renewal keeps the
  * iterate and its rhs.
  *
- * The iteration on a kept factorisation (one of an earlier step) is
+ * In this second way, the iteration on a kept factorisation (one of an earlier step) is
  * accelerated by Anderson's mixing (depth AA_DEPTH = 4, the history cleared
  * at each step and factorisation; anderson() below; on a fresh one it is
  * modified Newton's own, as is the failure test below): a moving contact (a wheel on the rail's
