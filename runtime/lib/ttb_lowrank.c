@@ -2,20 +2,30 @@
  * ttb_lowrank.c: A = A0 + E_R D E_C^T solved by Woodbury's identity on A0's
  * kept factorisation (ttb_lowrank.h for the mathematics).
  *
- * The W columns live in slots
- * of n doubles, one per row, 3/2 max_rank of them: a row leaving R keeps its
- * slot until a new row needs one (the oldest unused is taken), so a wheel
- * that stays on an element costs no solve and the vehicle's rows are solved
- * once a reference.
+ * The W columns live in slots of n doubles, one per row, 3/2 max_rank of
+ * them: a row leaving R keeps its slot until a new row needs one (the oldest
+ * unused is taken), so a wheel that stays on an element costs no solve and
+ * the vehicle's rows are solved once a reference. A column's entries below
+ * DROP = 1e-18 of its largest are set to 0 (far below the rounding of the
+ * product W t) and the rest kept as at most MAXSEG runs of indices: the
+ * inverse of a track's Newton matrix decays along the track (the stiffness
+ * of a few elements against the inertia 1 / (beta h^2) of their masses), so
+ * a wheel's column is non-zero over a few metres of its DOFs, and W t costs
+ * what those hold rather than r n.
  */
 #include "ttb_lowrank.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "ttb_dense.h"
 #include "ttb_status.h"
 #include "ttb_stepper.h"
+
+#define DROP 1e-18 /* a column's entries below this part of its largest are 0 */
+#define MAXSEG 16  /* runs of non-zero entries kept per column (the last takes the rest) */
+#define GAP 8      /* zeros between two runs that are not worth a new one */
 
 struct ttb_lowrank {
   ttb_klu *klu;
@@ -28,6 +38,7 @@ struct ttb_lowrank {
   int *slot_row;       /* nslot: the row i of the slot's column, -1 */
   int *slot_of;        /* n: the slot holding row i's column, -1 */
   int *rslot;          /* max_rank: the slot of R_l */
+  int *seg;            /* nslot x (1 + 2 MAXSEG): a column's runs, [lo, hi) pairs after their count */
   long *stamp, clock, unit_solves;
 };
 
@@ -41,7 +52,8 @@ int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, int max_rank) {
   lr->rpos = malloc(sizeof(int) * (3 * nn + 4 * k + ns + 1));
   lr->D = malloc(sizeof(double) * (3 * k * k + 3 * k + ns * nn));
   lr->stamp = calloc(ns, sizeof(long));
-  if (!lr->rpos || !lr->D || !lr->stamp) {
+  lr->seg = malloc(sizeof(int) * ns * (1 + 2 * MAXSEG));
+  if (!lr->rpos || !lr->D || !lr->stamp || !lr->seg) {
     ttb_lowrank_free(lr);
     return TTB_ENOMEM;
   }
@@ -90,6 +102,23 @@ static int mark(int *pos, int *L, int *len, int max, int i) {
   return 0;
 }
 
+/* Column w's entries below DROP of its largest set to 0, the rest's runs into seg. */
+static void trim(int n, double *w, int *seg) {
+  double big = 0.0;
+  int j, ns = 0, last = -1;
+  for (j = 0; j < n; j++) big = fabs(w[j]) > big ? fabs(w[j]) : big;
+  for (j = 0; j < n; j++) {
+    if (!(fabs(w[j]) > DROP * big)) {
+      w[j] = 0.0;
+      continue;
+    }
+    if (ns > 0 && (j - last <= GAP || ns == MAXSEG)) seg[2 * ns] = j + 1; /* the run goes on */
+    else seg[1 + 2 * ns] = j, seg[2 + 2 * ns] = j + 1, ns++;
+    last = j;
+  }
+  seg[0] = ns;
+}
+
 /* The slot of row i's column A0^-1 e_i, solved when it is not kept: the
    oldest slot of a row outside R is taken (there is one: nslot > max_rank). */
 static int slot_for(ttb_lowrank *lr, int i) {
@@ -107,6 +136,7 @@ static int slot_for(ttb_lowrank *lr, int i) {
     memset(w, 0, sizeof(double) * (size_t)lr->n);
     w[i] = 1.0;
     ttb_klu_solve(lr->klu, w);
+    trim(lr->n, w, lr->seg + (size_t)s * (1 + 2 * MAXSEG));
     lr->unit_solves++;
     lr->slot_row[s] = i, lr->slot_of[i] = s;
   }
@@ -150,21 +180,14 @@ int ttb_lowrank_update(ttb_lowrank *lr, int nchange, const int *row, const int *
   return 1;
 }
 
-/* b -= sum_l t_l W_l over the slots of R. */
+/* b -= sum_l t_l W_l over the slots of R, each over its runs. */
 TTB_STATE_LOOPS
 static void subtract_columns(const ttb_lowrank *lr, const double *t, double *b) {
-  const int n = lr->n, r = lr->r;
-  int l = 0, i;
-  for (; l + 4 <= r; l += 4) {
-    const double *w0 = lr->W + (size_t)lr->rslot[l] * n, *w1 = lr->W + (size_t)lr->rslot[l + 1] * n,
-                 *w2 = lr->W + (size_t)lr->rslot[l + 2] * n,
-                 *w3 = lr->W + (size_t)lr->rslot[l + 3] * n;
-    const double t0 = t[l], t1 = t[l + 1], t2 = t[l + 2], t3 = t[l + 3];
-    for (i = 0; i < n; i++) b[i] -= t0 * w0[i] + t1 * w1[i] + t2 * w2[i] + t3 * w3[i];
-  }
-  for (; l < r; l++) {
-    const double *w = lr->W + (size_t)lr->rslot[l] * n, tl = t[l];
-    for (i = 0; i < n; i++) b[i] -= tl * w[i];
+  for (int l = 0; l < lr->r; l++) {
+    const int *seg = lr->seg + (size_t)lr->rslot[l] * (1 + 2 * MAXSEG);
+    const double *w = lr->W + (size_t)lr->rslot[l] * lr->n, tl = t[l];
+    for (int k = 0; k < seg[0]; k++)
+      for (int i = seg[1 + 2 * k]; i < seg[2 + 2 * k]; i++) b[i] -= tl * w[i];
   }
 }
 
@@ -188,6 +211,6 @@ void ttb_lowrank_stats(const ttb_lowrank *lr, int *rows, int *cols, long *unit_s
 
 void ttb_lowrank_free(ttb_lowrank *lr) {
   if (!lr) return;
-  free(lr->rpos), free(lr->D), free(lr->stamp);
+  free(lr->rpos), free(lr->D), free(lr->stamp), free(lr->seg);
   free(lr);
 }
