@@ -12,7 +12,10 @@ typedef char lapack_int_is_int[sizeof(lapack_int) == sizeof(int) ? 1 : -1];
 int ttb_lu_factor(int n, double *a, int *piv, const double *scale, double rtol) {
   int k;
   if (n == 0) return -1;
-  LAPACKE_dgetrf(LAPACK_COL_MAJOR, n, n, a, n, piv); /* info > 0: an exact zero pivot, found below */
+  /* the _work forms skip LAPACKE's O(n^2) scan for NaN at every call (newmark
+     factorises its capacitance matrix every step and solves with it at every
+     iteration, ttb_lowrank.c) */
+  LAPACKE_dgetrf_work(LAPACK_COL_MAJOR, n, n, a, n, piv); /* info > 0: an exact zero pivot */
   for (k = 0; k < n; k++) {
     double u = fabs(a[k + (long)k * n]);
     if (!(u > rtol * scale[k]) || u == 0.0) return k;
@@ -21,7 +24,7 @@ int ttb_lu_factor(int n, double *a, int *piv, const double *scale, double rtol) 
 }
 
 void ttb_lu_solve(int n, const double *lu, const int *piv, double *b) {
-  if (n > 0) LAPACKE_dgetrs(LAPACK_COL_MAJOR, 'N', n, 1, lu, n, piv, b, n);
+  if (n > 0) LAPACKE_dgetrs_work(LAPACK_COL_MAJOR, 'N', n, 1, lu, n, piv, b, n);
 }
 
 void ttb_csc_to_dense(const ttb_sparsity *sp, const double *v, double *a, double *colmax) {
