@@ -46,6 +46,8 @@ rows=$(wc -l < "$tmp/out/cli_osc.csv")
 [ "$rows" -eq 12 ] || { echo "test_cli.sh: bdf: $rows lines in the CSV, expected 12" >&2; fails=$((fails + 1)); }
 expect 2 run "$tmp/cli_osc.lua" --method bdf --linear-solver klu
 grep -q "unknown linear solver 'klu'" "$tmp/stderr" || { echo "test_cli.sh: no linear-solver message" >&2; fails=$((fails + 1)); }
+expect 2 run "$tmp/cli_osc.lua" --method newmark --dt 0.01 --linear-solver dense
+grep -q "method newmark solves by KLU: --linear-solver auto" "$tmp/stderr" || { echo "test_cli.sh: newmark takes --linear-solver dense" >&2; fails=$((fails + 1)); }
 expect 2 run "$tmp/cli_osc.lua" --method bdf --max-order 7
 grep -q "order 1 to 5" "$tmp/stderr" || { echo "test_cli.sh: no max-order message" >&2; fails=$((fails + 1)); }
 expect 2 run "$tmp/cli_osc.lua" --method euler

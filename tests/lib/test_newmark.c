@@ -407,6 +407,12 @@ static void test_refusals(void) {
   o.rtol = 2.0;
   CHECK_INT(ttb_integrate_check(&o, &err), TTB_EINVAL);
   CHECK_CONTAINS(err.msg, "method newmark needs --rtol");
+  opts(&o, ttb_hht, 0.01);
+  o.linear_solver = TTB_LINEAR_DENSE; /* bdf's only */
+  CHECK_INT(ttb_integrate_check(&o, &err), TTB_EINVAL);
+  CHECK_CONTAINS(err.msg, "method hht solves by KLU: --linear-solver auto");
+  o.linear_solver = TTB_LINEAR_SPARSE;
+  CHECK_INT(ttb_integrate_check(&o, &err), TTB_OK);
   opts(&o, ttb_newmark, 0.01);
   s.jac_sign = -1; /* J = I + beta h^2 K: the iteration's factor is about -1 */
   CHECK_INT(run(&s, x0, 1.0, &o, &r, NULL, &err), TTB_ENOCONV);
