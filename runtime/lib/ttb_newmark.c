@@ -26,7 +26,28 @@
  * Newton's iteration on R uses J = I - (1 + alpha)(beta h^2 A_q +
  * gamma h A_v), A_q = da/dq and A_v = da/dv the lower blocks of the
  * system's sparse Jacobian, J factorised by KLU (ttb_klu.h) over the union
- * of the two blocks' patterns and the diagonal. The factorisation is kept
+ * of the two blocks' patterns and the diagonal. It is solved in one of two
+ * ways (o->linear_solver).
+ *
+ * Low-rank (auto, from LOWRANK_MIN_NQ = 200 coordinates): a model with a
+ * finite-element substructure has a J that is constant but for a few rows
+ * and columns, the vehicle's and the DOFs under the wheels (the linear
+ * block's I + cq Minv K + cv Minv C does not change with a fixed step). J0,
+ * the first step's, is factorised once; every step takes a fresh Jacobian
+ * at its predictor, finds the entries in which it differs from J0's (blocks
+ * of the system's Jacobian bitwise equal to the kept copy skipped at once,
+ * jac_change) and solves J = J0 + E_R D E_C^T by Woodbury's identity
+ * (ttb_lowrank.h): exact Newton with no refactorisation, the unit solves
+ * J0^-1 e_i of the rows under a wheel kept until the wheel has passed.
+ * While h is within STEP_RTOL of J0's step, J is built with J0's step, so
+ * that the constant entries stay bitwise equal. A change in more than
+ * LOWRANK_RANK = 128 (or nq / 4) rows or columns, a singular capacitance
+ * matrix or a new step size renews J0 at the current J; LOWRANK_MISSES = 2
+ * renewals in a row for the rank (a model whose Jacobian moves everywhere,
+ * as a wheel over a modal bridge's every mode) turn the run over to the
+ * second way. models/fe_coach.lua: 11 430 rhs calls, 2 factorisations.
+ *
+ * Refactorised (sparse, and below 200 coordinates): the factorisation is kept
  * from step to step (modified Newton) and redone, with a new Jacobian, when
  * the step size changes (the last step, shorter), when the iteration
  * contracts slowly (rate rho = |da_k| / |da_{k-1}| > 0.3: at once within the
@@ -38,7 +59,7 @@
  * models/fe_coach.lua 14 % of the rhs calls). An in-step renewal keeps the
  * iterate and its rhs.
  *
- * The iteration on a kept factorisation (one of an earlier step) is
+ * In this second way, the iteration on a kept factorisation (one of an earlier step) is
  * accelerated by Anderson's mixing (depth AA_DEPTH = 4, the history cleared
  * at each step and factorisation; anderson() below; on a fresh one it is
  * modified Newton's own, as is the failure test below): a moving contact (a wheel on the rail's
@@ -76,6 +97,7 @@
 
 #include "ttb_integrate.h"
 #include "ttb_klu.h"
+#include "ttb_lowrank.h"
 #include "ttb_stepper.h"
 
 #define NEWTON_TOL 0.1  /* the accepted iterate's estimated error, in the weighted norm */
@@ -88,6 +110,9 @@
                            written for 4) */
 typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
+#define LOWRANK_MIN_NQ 200 /* from this size J is solved as a low-rank change of a kept one */
+#define LOWRANK_RANK 128   /* ... changing in at most this many rows and columns (and nq / 4) */
+#define LOWRANK_MISSES 2   /* ... until this many Jacobians in a row changed in more */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
 
@@ -97,6 +122,12 @@ typedef struct newmark {
   double alpha, beta, gamma, rtol, atol;
   ttb_error *err;
   ttb_klu *klu;
+  ttb_lowrank *lr;          /* J as a change of a kept factorisation; NULL: modified Newton */
+  int lr_misses;            /* Jacobians in a row that changed in too many rows or columns */
+  double *jv_ref;           /* with lr: the system's Jacobian at the kept factorisation, */
+  int *jcol;                /* J's column of each of its entries, */
+  int *chg_row, *chg_col;   /* the change of J from the kept one (ttb_lowrank_update) */
+  double *chg_val;
   int *colptr, *row, *diag; /* J's pattern (nq x nq) and its diagonal's places */
   int *pos;                 /* per entry of the system's Jacobian: its place in J, or -1 */
   double *jv, *jval;        /* the system's Jacobian, J */
@@ -146,12 +177,51 @@ static int build_pattern(newmark *m, const ttb_sparsity *sp) {
 
 static void free_state(newmark *m) {
   if (!m) return;
+  ttb_lowrank_free(m->lr);
+  free(m->jv_ref);
+  free(m->jcol);
   ttb_klu_free(m->klu);
   free(m->colptr);
   free(m->pos);
   free(m->jv);
   free(m->a);
   free(m);
+}
+
+/* The low-rank solve's state, for a system of njv Jacobian entries. */
+static int lowrank_begin(newmark *m, int njv) {
+  const int nq = m->nq, nj = m->colptr[nq];
+  int j, k;
+  if (ttb_lowrank_create(&m->lr, m->klu, nq, nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK))
+    return TTB_ENOMEM;
+  m->jv_ref = malloc(sizeof(double) * 2 * ((size_t)njv + 1));
+  m->jcol = malloc(sizeof(int) * ((size_t)nj + 2 * (size_t)njv + 1));
+  if (!m->jv_ref || !m->jcol) return TTB_ENOMEM;
+  m->chg_val = m->jv_ref + njv + 1;
+  m->chg_row = m->jcol + nj;
+  m->chg_col = m->chg_row + njv;
+  for (j = 0; j < nq; j++)
+    for (k = m->colptr[j]; k < m->colptr[j + 1]; k++) m->jcol[k] = j;
+  return 0;
+}
+
+/* The entries from..to of the system's Jacobian that differ from the kept
+   one's, as changes of J (their coefficient c in J, cq or cv), appended
+   after the n found; bitwise-equal blocks of CHUNK are passed at once. */
+#define CHUNK 32
+static int jac_change(newmark *m, int from, int to, double c, int n) {
+  const double *jv = m->jv, *ref = m->jv_ref;
+  for (int k0 = from; k0 < to; k0 += CHUNK) {
+    const int k1 = k0 + CHUNK < to ? k0 + CHUNK : to;
+    if (!memcmp(jv + k0, ref + k0, sizeof(double) * (size_t)(k1 - k0))) continue;
+    for (int k = k0; k < k1; k++)
+      if (jv[k] != ref[k] && m->pos[k] >= 0) {
+        m->chg_row[n] = m->row[m->pos[k]];
+        m->chg_col[n] = m->jcol[m->pos[k]];
+        m->chg_val[n++] = -c * (jv[k] - ref[k]);
+      }
+  }
+  return n;
 }
 
 static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
@@ -216,6 +286,10 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
     return ttb_fail(err, rc, "%s: method %s: the sparse LU (KLU) refuses the Newton matrix's "
                     "pattern (%d x %d, %d entries)%s", label, o->method->name, nq, nq, nnz,
                     rc == TTB_ENOMEM ? ": out of memory" : "");
+  }
+  if (nq >= LOWRANK_MIN_NQ && o->linear_solver == TTB_LINEAR_AUTO && (rc = lowrank_begin(m, njv))) {
+    free_state(m);
+    return ttb_fail(err, rc, "%s: out of memory for method %s", label, o->method->name);
   }
   e->state = m;
   return 0;
@@ -385,11 +459,14 @@ static void predict(const newmark *m, double h, const double *x, double *xnew) {
   }
 }
 
-/* J from the system's Jacobian at (t, x), factorised. */
+/* J from the system's Jacobian at (t, x), factorised, or (m->lr) as a change
+   of the kept factorisation's; J's step is the kept one's while h is within
+   its rounding (STEP_RTOL), so that J's constant entries stay bitwise. */
 static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
   const ttb_system *s = e->sys;
   const ttb_sparsity *sp = s->jac_sparsity;
-  const double cq = (1.0 + m->alpha) * m->beta * h * h, cv = (1.0 + m->alpha) * m->gamma * h;
+  const double hj = m->lr && fabs(h - m->h_fact) <= STEP_RTOL * h ? m->h_fact : h;
+  const double cq = (1.0 + m->alpha) * m->beta * hj * hj, cv = (1.0 + m->alpha) * m->gamma * hj;
   int j, k, rc, col;
   char name[160];
   if ((rc = ttb_eval_check(e, t, x))) return rc;
@@ -399,6 +476,22 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
     e->t = t;
     return TTB_EMODEL;
   }
+  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
+  m->refresh = 0;
+  m->age = 0;
+  if (m->lr && hj == m->h_fact) {
+    const int nq = m->nq, mid = sp->colind[nq];
+    int n = jac_change(m, 0, mid, cq, 0); /* the columns of q, then of q' */
+    n = jac_change(m, mid, sp->colind[s->nx], cv, n);
+    if (!ttb_lowrank_update(m->lr, n, m->chg_row, m->chg_col, m->chg_val, PIVOT_RTOL)) {
+      m->lr_misses = 0;
+      return 0;
+    }
+    if (++m->lr_misses >= LOWRANK_MISSES) { /* not low-rank: modified Newton from here */
+      ttb_lowrank_free(m->lr);
+      m->lr = NULL;
+    }
+  }
   memset(m->jval, 0, sizeof(double) * (size_t)m->colptr[m->nq]);
   for (j = 0; j < m->nq; j++) m->jval[m->diag[j]] = 1.0;
   for (j = 0; j < s->nx; j++) {
@@ -406,12 +499,12 @@ static int setup(newmark *m, ttb_eval *e, double t, double h, const double *x) {
     for (k = sp->colind[j]; k < sp->colind[j + 1]; k++)
       if (m->pos[k] >= 0) m->jval[m->pos[k]] -= c * m->jv[k];
   }
+  if (m->lr) memcpy(m->jv_ref, m->jv, sizeof(double) * (size_t)sp->colind[s->nx]);
   e->nsetup++;
-  m->nhist = m->prev = 0; /* Anderson's differences are of the old factorisation's map */
-  m->h_fact = h;
-  m->refresh = 0;
-  m->age = 0;
-  if ((rc = ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col)) == TTB_ESINGULAR)
+  m->h_fact = hj;
+  rc = m->lr ? ttb_lowrank_reference(m->lr, m->jval, PIVOT_RTOL, &col)
+             : ttb_klu_factor(m->klu, m->jval, PIVOT_RTOL, &col);
+  if (rc == TTB_ESINGULAR)
     return ttb_fail(m->err, rc,
                     "%s: %s: the Newton matrix I - (1 + alpha)(beta h^2 da/dq + gamma h da/dq') "
                     "is singular at step %ld, t = %.10g s (no usable pivot in the column of %s)",
@@ -457,7 +550,7 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
   const double *fn = k1 + nq;
   double norm = 0.0, old = 0.0, rho = 0.0;
   int i, rc, iter = 0, fresh = 0, have_rhs = 0;
-  int need_setup = m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
+  int need_setup = m->lr || m->refresh || !(fabs(h - m->h_fact) <= STEP_RTOL * h);
   if (!need_setup && m->age_limit > 0 && m->age >= m->age_limit) {
     need_setup = 1; /* this old a factorisation was too slow the last time */
     if (++m->early >= AGE_PROBE) m->age_limit++, m->early = 0; /* try an older one now and then */
@@ -479,7 +572,8 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     }
     for (i = 0; i < nq; i++)
       m->da[i] = -(m->a[i] - (1.0 + m->alpha) * knew[nq + i] + m->alpha * fn[i]);
-    ttb_klu_solve(m->klu, m->da);
+    if (m->lr) ttb_lowrank_solve(m->lr, m->da);
+    else ttb_klu_solve(m->klu, m->da);
     norm = increment_norm(m);
     if (iter > 0) rho = norm / old;
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
