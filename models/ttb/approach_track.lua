@@ -9,7 +9,9 @@
 -- so the rail is continuous over the abutments and pinned only at the line's
 -- far ends. Pads and ballast couple the layers mode by mode, as in the paper's
 -- track (ttb.track): V += 1/2 sum_i [k_p' (q_i - gamma_i)^2 + k_b' (gamma_i - psi_i)^2],
--- k' = k / l_s per length, dampers alike. Below the ballast the support
+-- k' = k / l_s per length, dampers alike. The rail's own damping: c per
+-- length (D += 1/2 c sum_i q_i'^2) and rail.rayleigh (C = a M + b K of the
+-- rail alone, ttb.beam's rayleigh). Below the ballast the support
 -- varies along the line: segments [a, b] with their own stiffness and damping
 -- per rail seat, on the ground (the subgrade of the embankment) or on a bridge
 -- line under = an object with :w(x) (ttb.beam's simply supported beam, a
@@ -76,7 +78,8 @@ local function ballast_bed(line, a, b, k, c)
 end
 
 -- opts: name (suffix of the coordinate names), x_a, x_b (ends of the line),
---   modes, l_s, rail = { EI, mu, c }, sleeper = { m }, ballast = { m },
+--   modes, l_s, rail = { EI, mu, c, rayleigh = { f1, f2, zeta } or { a, b } },
+--   sleeper = { m }, ballast = { m },
 --   rail_sleeper, sleeper_ballast = { k, c } per rail seat,
 --   supports = { { from, to, k, c, under = nil | line with :w(x), modes = number
 --                  of modes of under (for the default points), points = n }, ... }.
@@ -86,13 +89,13 @@ function approach.layered(opts)
   require_nonnegative(l_s, "sleeper spacing l_s")
   line.x_a, line.x_b = opts.x_a, opts.x_b
   local L_t = opts.x_b - opts.x_a
-  local function layer(what, EI, mu)
+  local function layer(what, EI, mu, damping)
     local b = beam.simply_supported { name = what .. "_" .. opts.name, L = L_t, EI = EI,
-                                      mu = mu, modes = n }
+                                      mu = mu, modes = n, rayleigh = damping }
     include(b)
     return b
   end
-  line.rail = layer("rail", opts.rail.EI, opts.rail.mu)
+  line.rail = layer("rail", opts.rail.EI, opts.rail.mu, opts.rail.rayleigh)
   line.sleeper = layer("sleeper", 0, opts.sleeper.m / l_s)
   line.ballast = layer("ballast", 0, opts.ballast.m / l_s)
   if opts.rail.c and opts.rail.c ~= 0 then

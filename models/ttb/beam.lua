@@ -8,14 +8,20 @@
 --   D = 1/2 c sum qi'^2                                   (c: viscous damping per length)
 --       + 1/2 sum 2 zeta mu omega_i qi'^2                 (zeta: a damping ratio in every mode,
 --                                                          as EN 1991-2 gives it)
---   so mode i has the damping ratio zeta + c / (2 mu omega_i), omega_i its bare frequency.
+--       + 1/2 sum (a mu + b (EI (i pi/L)^4 + N (i pi/L)^2)) qi'^2
+--                                                         (rayleigh: C = a M + b K, ttb.rayleigh)
+--   so mode i has the damping ratio zeta + c / (2 mu omega_i) + a / (2 omega_i) + b omega_i / 2,
+--   omega_i its bare frequency.
 -- w, slope and velocity at a moving point x(t) are zero off the span (span window).
+local rayleigh = require "ttb.rayleigh"
+
 local M = {}
 M.__index = M
 
 local beam = {}
 
--- opts: name, L, EI, mu, modes (default 4), c (default 0), zeta (default 0), N (default 0)
+-- opts: name, L, EI, mu, modes (default 4), c (default 0), zeta (default 0), N (default 0),
+--   rayleigh = { f1, f2, zeta } or { a, b } (default none)
 function beam.simply_supported(opts)
   local b = setmetatable({}, M)
   b.name = assert(opts.name, "beam: name is required")
@@ -33,14 +39,19 @@ function beam.simply_supported(opts)
   for i = 1, b.modes do
     local qi = coord(b.name .. "_q" .. i, "m^1.5", "modal coordinate " .. i .. " of " .. b.name ..
                      ": w(x) = sum q_i sqrt(2/L) sin(i pi x/L), so m^1.5 = m sqrt(m)")
-    local k = i * pi / b.L
     b.q[i] = qi
     b.T = b.T + b.mu * dot(qi) ^ 2 / 2
-    b.V = b.V + (b.EI * k ^ 4 + b.N * k ^ 2) * qi ^ 2 / 2
+    b.V = b.V + b:stiffness(i) * qi ^ 2 / 2
     b.D = b.D + b.c * dot(qi) ^ 2 / 2
   end
   if b.zeta ~= 0 then
     for i = 1, b.modes do b.D = b.D + b.zeta * b.mu * b:omega(i) * dot(b.q[i]) ^ 2 end
+  end
+  if opts.rayleigh ~= nil then
+    local ra, rb = rayleigh.coefficients(opts.rayleigh, "beam " .. b.name)
+    for i = 1, b.modes do
+      b.D = b.D + rayleigh.modal(ra, rb, b.mu, b:stiffness(i)) * dot(b.q[i]) ^ 2 / 2
+    end
   end
   return b
 end
@@ -65,10 +76,13 @@ function M:slope(x) return self:modal_sum(x, 1) end       -- dw/dx
 function M:curvature(x) return self:modal_sum(x, 2) end   -- d2w/dx2
 function M:velocity(x) return dot(self:w(x)) end          -- total dw/dt at x(t)
 
--- The natural circular frequency of mode i (bare beam), a parameter expression.
-function M:omega(i)
+-- The modal stiffness of mode i (its modal mass is mu), a parameter expression.
+function M:stiffness(i)
   local k = i * pi / self.L
-  return sqrt((self.EI * k ^ 4 + self.N * k ^ 2) / self.mu)
+  return self.EI * k ^ 4 + self.N * k ^ 2
 end
+
+-- The natural circular frequency of mode i (bare beam), a parameter expression.
+function M:omega(i) return sqrt(self:stiffness(i) / self.mu) end
 
 return beam

@@ -16,8 +16,8 @@
 -- elements pinned at its supports. Per rail seat (one rail of the track):
 --   M u'' + C u' + K u = f_g + sum_k N(x_k) F_k,
 -- M lumped, C = a M + b K (Rayleigh) per component plus the discrete dampers.
--- Rayleigh damping from two frequencies and a ratio: for f_1, f_2 [Hz] and
--- zeta, with w_i = 2 pi f_i,  a = 2 zeta w_1 w_2 / (w_1 + w_2),
+-- Rayleigh damping from two frequencies and a ratio (ttb.rayleigh): for
+-- f_1, f_2 [Hz] and zeta, with w_i = 2 pi f_i,  a = 2 zeta w_1 w_2 / (w_1 + w_2),
 -- b = 2 zeta / (w_1 + w_2): a damping ratio zeta at both frequencies.
 --
 -- The track's :w(x), :slope(x), :velocity(x) read the rail at a point x(t)
@@ -27,6 +27,8 @@
 --
 -- fe.beam(opts): a beam of Hermite elements (a bridge) over [from, to] on
 -- pinned supports at both ends and at inner[], `elements` per span.
+local rayleigh = require "ttb.rayleigh"
+
 local fe = {}
 
 local Line = {}
@@ -40,15 +42,8 @@ function Line:velocity(x) return dot(self:w(x)) end
 local function line(sub, l) return setmetatable({ sub = sub, line = l }, Line) end
 
 -- The Rayleigh coefficients a, b of d = { a = .., b = .. } or
--- d = { f1 = .., f2 = .., zeta = .. }; none: 0, 0.
-function fe.rayleigh(d)
-  if not d then return 0, 0 end
-  if d.zeta then
-    local w1, w2 = 2 * pi * d.f1, 2 * pi * d.f2
-    return 2 * d.zeta * w1 * w2 / (w1 + w2), 2 * d.zeta / (w1 + w2)
-  end
-  return d.a or 0, d.b or 0
-end
+-- d = { f1 = .., f2 = .., zeta = .. } (ttb.rayleigh); none: 0, 0.
+function fe.rayleigh(d, what) return rayleigh.coefficients(d, what or "fe_track") end
 
 local function need(t, key, what)
   if t == nil or t[key] == nil then fail("fe_track: " .. what .. " needs " .. key) end
@@ -57,7 +52,7 @@ end
 
 -- A deck's properties from t = { EI, mu, damping, k, c } (`what` names it).
 local function deck_props(t, what)
-  local a, b = fe.rayleigh(t.damping)
+  local a, b = fe.rayleigh(t.damping, "fe_track: " .. what)
   return { EI = need(t, "EI", what), mu = need(t, "mu", what), a = a, b = b, k_d = t.k, c_d = t.c }
 end
 
@@ -68,7 +63,7 @@ local function track_table(opts, kind, decks_props)
   local rail, pad = need(opts, "rail", "the track"), need(opts, "pad", "the track")
   local sleeper, ballast = need(opts, "sleeper", "the track"), need(opts, "ballast", "the track")
   local subgrade = opts.subgrade or {}
-  local ra, rb = fe.rayleigh(rail.damping)
+  local ra, rb = fe.rayleigh(rail.damping, "fe_track: the rail")
   local decks = {}
   for j, br in ipairs(opts.bridges or {}) do
     decks[j] = { from = br.from, to = br.to, inner = br.inner, layout = br.layout }
@@ -154,7 +149,7 @@ end
 -- opts: name, from, to, elements (per span), inner = { .. } (inner supports),
 --   EI, mu, damping = { f1, f2, zeta } or { a, b }, g.
 function fe.beam(opts)
-  local a, b = fe.rayleigh(opts.damping)
+  local a, b = fe.rayleigh(opts.damping, "fe_track: beam " .. tostring(opts.name))
   local s = substructure {
     name = opts.name, kind = "beam", x_a = opts.from, x_b = opts.to,
     elements = opts.elements, inner = opts.inner,

@@ -9,11 +9,16 @@
 --   w_s(x, t) = sum_j phi_s,j(x) beta_j(t),
 --   T = 1/2 sum_j m_j beta_j'^2,  V = 1/2 sum_j m_j omega_j^2 beta_j^2,
 --   D = 1/2 sum_j 2 zeta_j m_j omega_j beta_j'^2,   omega_j = 2 pi f_j,
+-- and with opts.rayleigh (C = a M + b K, ttb.rayleigh) also
+--   D += 1/2 sum_j (a m_j + b m_j omega_j^2) beta_j'^2,
+-- a damping ratio a / (2 omega_j) + b omega_j / 2 added to zeta_j;
 -- so that a force F at x on line s drives mode j by F phi_s,j(x): with the
 -- mass-normalised shapes of a finite-element program, m_j = 1. The shapes'
 -- unit is 1 (any normalisation; m_j must match it). A mode whose shapes are
 -- not attached is zero on every line and carries nothing (a bridge with no
 -- file is rigid).
+local rayleigh = require "ttb.rayleigh"
+
 local M = {}
 M.__index = M
 
@@ -23,7 +28,8 @@ Line.__index = Line
 local modal = {}
 
 -- opts: name, modes, lines = { "R", "L", ... }, defaults = { f = , m = , zeta = }
--- (the parameters' default values, every mode alike).
+-- (the parameters' default values, every mode alike), rayleigh = { f1, f2, zeta }
+-- or { a, b } (default none).
 function modal.bridge(opts)
   local b = setmetatable({ name = opts.name, modes = opts.modes, q = {}, lines = {} }, M)
   local d = opts.defaults or {}
@@ -46,6 +52,13 @@ function modal.bridge(opts)
     b.T = b.T + m * dot(beta) ^ 2 / 2
     b.V = b.V + m * omega ^ 2 * beta ^ 2 / 2
     b.D = b.D + z * m * omega * dot(beta) ^ 2
+  end
+  if opts.rayleigh ~= nil then
+    local ra, rb = rayleigh.coefficients(opts.rayleigh, "modal bridge " .. b.name)
+    for j = 1, b.modes do
+      local omega = 2 * pi * b.f[j]
+      b.D = b.D + rayleigh.modal(ra, rb, b.m[j], b.m[j] * omega ^ 2) * dot(b.q[j]) ^ 2 / 2
+    end
   end
   for _, s in ipairs(opts.lines) do
     local line = setmetatable({ bridge = b, phi = {} }, Line)

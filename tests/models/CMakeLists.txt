@@ -19,3 +19,12 @@ add_test(NAME bridges_approach_static
   COMMAND ${CMAKE_COMMAND} -E env XDG_CACHE_HOME=${TTB_TEST_CACHE}
     sh ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.sh $<TARGET_FILE:ttb>
     ${CMAKE_CURRENT_SOURCE_DIR}/approach_static.lua ${CMAKE_CURRENT_BINARY_DIR}/approach_static)
+
+# Rayleigh damping on ttb.beam: the free-vibration decay of its modes against
+# the damped oscillator with the formula's ratios.
+add_executable(test_rayleigh_beam test_rayleigh_beam.c)
+target_link_libraries(test_rayleigh_beam PRIVATE ttb_simulate)
+target_compile_definitions(test_rayleigh_beam PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+add_test(NAME model_rayleigh_beam COMMAND test_rayleigh_beam)
+set_tests_properties(model_rayleigh_beam PROPERTIES ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
