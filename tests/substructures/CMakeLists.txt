@@ -1,21 +1,22 @@
-# Models with finite-element substructures, generated from their files.
-add_executable(test_fe_models test_fe_models.c)
-target_link_libraries(test_fe_models PRIVATE ttb_app)
-target_include_directories(test_fe_models PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(test_fe_models PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_test(NAME substructure_models COMMAND test_fe_models)
-set_tests_properties(substructure_models PROPERTIES ENVIRONMENT
-  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+# Models with finite-element substructures, generated from their files:
+# test_<program>.c is the test substructure_<name> (program:name below);
+# test_convergence refines the finite-element track and the modal approach
+# track to the same limit (convergence.lua; the table of docs/substructures.md).
+foreach(pair fe_models:models fe_track3d:track3d convergence:convergence)
+  string(REPLACE ":" ";" pair ${pair})
+  list(GET pair 0 program)
+  list(GET pair 1 name)
+  add_executable(test_${program} test_${program}.c)
+  target_link_libraries(test_${program} PRIVATE ttb_app)
+  target_include_directories(test_${program} PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(test_${program} PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME substructure_${name} COMMAND test_${program})
+  set_tests_properties(substructure_${name} PROPERTIES ENVIRONMENT
+    "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+endforeach()
 add_test(NAME substructure_cli
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli.sh $<TARGET_FILE:ttb> ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(substructure_cli PROPERTIES ENVIRONMENT
-  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
-add_executable(test_fe_track3d test_fe_track3d.c)
-target_link_libraries(test_fe_track3d PRIVATE ttb_app)
-target_include_directories(test_fe_track3d PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_compile_definitions(test_fe_track3d PRIVATE TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-add_test(NAME substructure_track3d COMMAND test_fe_track3d)
-set_tests_properties(substructure_track3d PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 add_test(NAME substructure_track3d_refused
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/refused3d.sh $<TARGET_FILE:ttbgen> ${CMAKE_CURRENT_BINARY_DIR}/refused3d)
