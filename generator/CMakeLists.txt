@@ -2,7 +2,7 @@
 # sandbox). It is built into bin/ beside ttb, as it is installed: it finds the
 # block library and the headers relative to itself (runtime/os/ttb_paths.h).
 add_library(ttbgen_core STATIC
-  functions.cpp symbols.cpp lua_frontend.cpp blame.cpp watchdog.cpp lagrange.cpp dag.cpp derivative.cpp statements.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp)
+  functions.cpp symbols.cpp lua_frontend.cpp blame.cpp watchdog.cpp progress.cpp lagrange.cpp dag.cpp derivative.cpp statements.cpp cwriter.cpp ldl.cpp emit.cpp verify.cpp)
 target_include_directories(ttbgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb_os ttb_registry
   ${CMAKE_DL_LIBS})

@@ -14,6 +14,7 @@
 #include "dag.h"
 #include "errors.h"
 #include "ldl.h"
+#include "progress.h"
 #include "ttb_names.h"
 #include "ttb_substructure.h"
 
@@ -384,6 +385,8 @@ class Emitter {
     if (!file_local) prototypes_[fn] = proto;
     if (!casts.empty()) casts += "\n";
     functions_.push_back({fn + ": " + doc, proto + " {\n" + casts + body + "}\n\n"});
+    bytes_ += functions_.back().doc.size() + functions_.back().code.size();
+    progress_note("emitting: " + progress_size(bytes_) + " of C so far (" + fn + ")");
   }
 
   const Model &m_;
@@ -398,6 +401,7 @@ class Emitter {
     std::string doc, code;  // doc without its comment marks, kNwork in it for the size of w
   };
   std::vector<Function> functions_;  // in the order they were written
+  size_t bytes_ = 0;                 // their size, for the progress lines
 
   // mass plan
   std::unique_ptr<SparseLDL> m0_;   // factor kept in w[0 ..) (constant or low rank)

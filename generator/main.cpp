@@ -31,6 +31,7 @@
 #include "lagrange.h"
 #include "watchdog.h"
 #include "lua_frontend.h"
+#include "progress.h"
 #include "verify.h"
 
 namespace {
@@ -209,8 +210,11 @@ ttb::Verified verify_and_write(const ttb::Model &model, const ttb::Equations &eq
   vo.so_file = base + ".so";
   vo.include_dir = include_dir;
   try {
-    write_atomically(base + ".h", with_checksum(code.header));
-    write_atomically(vo.c_file, with_checksum(code.source));
+    std::string header = with_checksum(code.header), source = with_checksum(code.source);
+    write_atomically(base + ".h", header);
+    write_atomically(vo.c_file, source);
+    ttb::progress_line("wrote " + model.name + ".c (" + std::to_string(source.size()) + " bytes) and " +
+                       model.name + ".h (" + std::to_string(header.size()) + " bytes)");
     report = ttb::verify_model(model, eq, vo);
     for (const char *ext : {".h", ".c", ".so"})
       if ((keep_so || std::strcmp(ext, ".so") != 0) &&
@@ -260,6 +264,9 @@ int usage(std::ostream &out, int status) {
          "  --include DIR  folder of ttb_model.h, default " << path_of(ttb_include_path) << "\n"
          "  --max-seconds S  stop after S s of CPU time (default $TTB_GEN_MAX_SECONDS or 120)\n"
          "  --max-memory M   stop beyond M MiB of memory (default $TTB_GEN_MAX_MEMORY or 4096)\n"
+         "A generation that runs longer than $TTB_PROGRESS_SECONDS (default 2; 0: always)\n"
+         "reports its stages on stderr as it goes: \"ttbgen: [T s] derived 112 equations\n"
+         "in 0.02 s\", the C emitted so far, \"compiling 118 KB of C\", ...\n"
          "The model file and its blocks are untrusted: they run in a Lua sandbox with an\n"
          "instruction budget and a 1 GiB heap, must be regular files, and an expression\n"
          "that grows exponentially written out (a subexpression nested in itself) is refused.\n";
@@ -312,10 +319,14 @@ int main(int argc, char **argv) {
     }
     prepare_out(out_dir);
     auto t0 = Clock::now();
+    ttb::progress_start();
     ttb::Model model = ttb::load_model(model_path, libdir, given);
     model.source = display_source(model_path, libdir);
     ttb::suspect_largest(model);
     double t_load = seconds_since(t0), t_derive = 0, t_emit = 0, t_verify = 0;
+    ttb::progress_done("loaded model " + model.name + ": " + std::to_string(model.coords.size()) +
+                       " coordinates, " + std::to_string(model.params.size()) + " parameters",
+                       t_load);
     ttb::Equations eq;
     ttb::EmittedModel code;
     ttb::Verified report;
@@ -324,15 +335,19 @@ int main(int argc, char **argv) {
       ttb::set_stage("derive");
       eq = ttb::derive(model);
       t_derive = seconds_since(t1);
+      ttb::progress_done("derived " + std::to_string(eq.f.size()) + " equations", t_derive);
       auto t2 = Clock::now();
       ttb::set_stage("emit");
       code = ttb::emit_model(model, eq, file_key.empty() ? source_hash(model_path, libdir)
                                                           : cache_key(file_key, model));
       t_emit = seconds_since(t2);
+      ttb::progress_done("emitted " + ttb::progress_size(code.source.size() + code.header.size()) + " of C",
+                         t_emit);
       auto t3 = Clock::now();
       ttb::set_stage("verify");
       report = verify_and_write(model, eq, code, out_dir, include_dir, keep_so);
       t_verify = seconds_since(t3);
+      ttb::progress_done("verified against GiNaC and finite differences", t_verify - report.compile_seconds);
     } catch (const std::bad_alloc &) {
       throw ttb::Error(model_path + ": " + ttb::out_of_memory(size_t(max_memory)));
     } catch (const std::exception &e) {

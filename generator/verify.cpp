@@ -1,6 +1,7 @@
 #include "verify.h"
 
 #include <dlfcn.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "errors.h"
 #include "cwriter.h"
 #include "functions.h"
+#include "progress.h"
 #include "ttb_dense.h"
 #include "ttb_instance.h"
 #include "ttb_model.h"
@@ -676,8 +678,12 @@ Verified verify_model(const Model &m, const Equations &eq, const VerifyOptions &
     ttb_kernels_path(nullptr, path, sizeof path);
     kernels = path;
   }
+  struct stat st;
+  progress_line("compiling " + progress_size(stat(opt.c_file.c_str(), &st) == 0 ? size_t(st.st_size) : 0) +
+                " of C" + (kernels.empty() ? "" : " with the kernels"));
   compile_shared(opt.c_file, opt.so_file, opt.include_dir, kernels);
   v.compile_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  progress_done("compiled", v.compile_seconds);
   void *handle = dlopen(opt.so_file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw Error(std::string("cannot load the compiled model: ") + dlerror());
   std::string symbol = m.name + "_model";

@@ -91,6 +91,7 @@ void set_limits(const std::string &file, double seconds, size_t mib) {
 }
 
 void set_stage(const char *s) { stage = s; }
+const char *current_stage() { return stage; }
 
 void suspect_largest(const Model &m) {
   const Contribution *worst = nullptr;

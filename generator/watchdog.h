@@ -18,6 +18,7 @@ void set_limits(const std::string &model_file, double seconds, size_t mib);
 
 // The stage running now ("load", "derive", "emit", "verify").
 void set_stage(const char *stage);
+const char *current_stage();
 
 // After loading: remembers the largest contribution of m as the suspect.
 void suspect_largest(const Model &m);

@@ -19,6 +19,7 @@
 #include "ttb_paths.h"
 #include "ttb_cache.h"
 #include "ttb_spawn.h"
+#include "ttb_text.h"
 
 #define LOG_SHOWN 1500 /* bytes of ttbgen's output quoted in an error */
 #define TTB_MODEL_FILE_MAX (16L << 20) /* a model file larger than 16 MiB is not one */
@@ -216,9 +217,44 @@ static void read_head(const char *path, char *buf, size_t size) {
   buf[n] = '\0';
 }
 
+/* The progress lines of a generation, "ttbgen: [T s] ..." (generator/progress.h),
+   passed on to stderr as ttbgen writes them into its log, control bytes shown
+   as \xHH, after one line naming the model file. */
+typedef struct progress_tail {
+  const char *log, *file;
+  long offset; /* bytes of the log read */
+  int passed;  /* lines passed on */
+} progress_tail;
+
+static void pass_progress(void *ctx) {
+  progress_tail *p = ctx;
+  char buf[4096], shown[2 * sizeof buf];
+  size_t n;
+  FILE *fp = fopen(p->log, "rb");
+  if (!fp) return;
+  while (fseek(fp, p->offset, SEEK_SET) == 0 && (n = fread(buf, 1, sizeof buf - 1, fp)) > 0) {
+    char *line = buf, *end;
+    buf[n] = '\0';
+    if (!strrchr(buf, '\n')) { /* a line not yet complete, or one too long to pass on */
+      if (n == sizeof buf - 1) p->offset += (long)n;
+      if (n == sizeof buf - 1) continue;
+      break;
+    }
+    for (; (end = strchr(line, '\n')); line = end + 1) {
+      *end = '\0';
+      if (strncmp(line, "ttbgen: [", 9) != 0) continue;
+      if (p->passed++ == 0)
+        fprintf(stderr, "ttb: generating %s into the cache\n", ttb_text_shown(shown, sizeof shown, p->file, 0));
+      fprintf(stderr, "%s\n", ttb_text_shown(shown, sizeof shown, line, 0));
+    }
+    p->offset += (long)(line - buf);
+  }
+  fclose(fp);
+}
+
 /* Runs `gen file --out dir --so --lib lib --deps list --key key` and
    `--arg NAME=VALUE` for each of the nargs args, stdout and stderr to
-   dir/ttbgen.log. */
+   dir/ttbgen.log, its progress lines passed on to stderr. */
 static int run_generator(const char *gen, const char *file, const char *dir, const char *lib,
                          const char *list, const char *key, const ttb_model_arg *args,
                          int nargs, ttb_error *err) {
@@ -249,8 +285,9 @@ static int run_generator(const char *gen, const char *file, const char *dir, con
     argv[12 + 2 * i] = given[i];
   }
   argv[11 + 2 * nargs] = NULL;
+  progress_tail tail = {log, file, 0, 0};
   if ((rc = ttb_spawn(&child, argv, log, 0, err)) ||
-      (rc = ttb_spawn_wait(&child, "ttbgen", err)) == 0)
+      (rc = ttb_spawn_wait_ticking(&child, "ttbgen", pass_progress, &tail, err)) == 0)
     return rc;
   read_head(log, out, sizeof out);
   snprintf(why, sizeof why, "%s", err ? err->msg : "ttbgen failed");

@@ -45,7 +45,8 @@ static void usage(FILE *fp) {
   fputs("MODEL is a shipped model's name (ttb list) or a model file NAME.lua, generated\n"
         "with ttbgen and cached in $XDG_CACHE_HOME/ttb (default ~/.cache/ttb), made\n"
         "again when the file, a block it loads (or which file a block is), ttbgen, the\n"
-        "library or the C compiler change.\n"
+        "library or the C compiler change; a generation that takes longer than 2 s\n"
+        "reports its stages on stderr (TTB_PROGRESS_SECONDS sets the 2 s, 0 always).\n"
         "Environment: TTB_GEN (the generator), TTB_LIB (the Lua block library),\n"
         "TTB_PATH (folders of your own blocks), TTB_GNUPLOT (gnuplot).\n",
         fp);

@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #define MAX_CHILDREN 64
@@ -70,14 +71,24 @@ int ttb_spawn(ttb_child *c, char *const argv[], const char *log, int want_stdin,
 }
 
 int ttb_spawn_wait(ttb_child *c, const char *what, ttb_error *err) {
+  return ttb_spawn_wait_ticking(c, what, NULL, NULL, err);
+}
+
+int ttb_spawn_wait_ticking(ttb_child *c, const char *what, void (*tick)(void *ctx), void *ctx,
+                           ttb_error *err) {
+  const struct timespec pause = {0, 100000000L}; /* 0.1 s */
   int status;
+  pid_t got;
   if (c->in) fclose(c->in), c->in = NULL;
-  while (waitpid(c->pid, &status, 0) < 0)
-    if (errno != EINTR) {
+  while ((got = waitpid(c->pid, &status, tick ? WNOHANG : 0)) <= 0) {
+    if (got < 0 && errno != EINTR) {
       remember(0, c->pid);
       return ttb_fail(err, TTB_EGEN, "waiting for %s: %s", what, strerror(errno));
     }
+    if (got == 0) tick(ctx), nanosleep(&pause, NULL);
+  }
   remember(0, c->pid);
+  if (tick) tick(ctx);
   if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return 0;
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
     return ttb_fail(err, TTB_EGEN, "%s could not be started (not found or not executable)", what);

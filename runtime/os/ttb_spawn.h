@@ -38,6 +38,12 @@ int ttb_spawn(ttb_child *c, char *const argv[], const char *log, int want_stdin,
    TTB_EGEN with "<what> failed (exit status N)" or "was killed by signal N". */
 int ttb_spawn_wait(ttb_child *c, const char *what, ttb_error *err);
 
+/* ttb_spawn_wait calling tick(ctx) about every 0.1 s while the child runs
+   and once after it ended (tick NULL: ttb_spawn_wait), e.g. to pass on the
+   progress a child writes into its log. */
+int ttb_spawn_wait_ticking(ttb_child *c, const char *what, void (*tick)(void *ctx), void *ctx,
+                           ttb_error *err);
+
 /* Sends SIGTERM to the process group of every child still running
    (async-signal-safe). */
 void ttb_spawn_kill_children(void);

@@ -34,3 +34,8 @@ add_test(NAME generator_structural_zero
   COMMAND $<TARGET_FILE:ttb> info ${CMAKE_CURRENT_SOURCE_DIR}/structural_zero.lua)
 set_tests_properties(generator_structural_zero PROPERTIES PASS_REGULAR_EXPRESSION "nonzeros dF/dx 4,"
   ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_CURRENT_BINARY_DIR}/zero_cache;TTB_LIB=${CMAKE_SOURCE_DIR}/models")
+
+# The progress lines of a long generation: on stderr, in order, with the sizes
+# of the files written; passed on by ttb generating into its cache.
+add_test(NAME generator_progress COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.sh
+  $<TARGET_FILE:ttbgen> $<TARGET_FILE:ttb> ${CMAKE_SOURCE_DIR})
