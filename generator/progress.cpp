@@ -76,7 +76,7 @@ void progress_start() {
   const char *v = std::getenv("TTB_PROGRESS_SECONDS");
   char *end;
   double d = v && *v ? std::strtod(v, &end) : 2;
-  threshold = v && *v && !*end && d >= 0 && d < 1e9 ? d : 2;
+  threshold = v && *v && !*end && d >= 0 && d <= 1e9 ? d : 2;
   std::thread(heartbeat).detach();
 }
 

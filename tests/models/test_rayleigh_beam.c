@@ -13,10 +13,12 @@
  * with the ratio zeta itself, which is what "a ratio at two frequencies"
  * means, and mode 2 (between them) with the smaller ratio of the formula,
  * a = 2 zeta w1 w2 / (w1 + w2), b = 2 zeta / (w1 + w2) computed here. Beam C
- * takes { a, b }: every mode the formula's ratio. Each mode's history over
+ * takes { a, b }: every mode the formula's ratio, and so does each mode j
+ * of the modal bridge M (ttb.modal_bridge, its own zeta_j 0) at its
+ * omega_j = 2 pi f_j (3 and 6 Hz). Each mode's history over
  * 2 s (5 to 44 periods) must match its oscillator to 1e-6 of q0, which
  * dopri5 at rtol 1e-10 meets by orders of magnitude; a ratio wrong by 1 %
- * would miss it by a factor of 1000 and more.
+ * would miss it by a factor of 300 and more.
  */
 #define _DEFAULT_SOURCE /* M_PI */
 #include <math.h>
@@ -95,6 +97,14 @@ int main(void) {
       CHECK(decay_error(in, name, omega[i], zeta_f) < 1e-6);
       snprintf(name, sizeof name, "C_q%d", i);
       CHECK(decay_error(in, name, omega[i], zeta_c) < 1e-6);
+    }
+    for (int j = 1; j <= 2; j++) {
+      char name[16], f[16];
+      double w = 2 * M_PI * 3 * j; /* 3 and 6 Hz */
+      snprintf(f, sizeof f, "M_f%d", j);
+      CHECK(ttb_instance_set(in, f, w / (2 * M_PI), &err) == 0);
+      snprintf(name, sizeof name, "M_b%d", j);
+      CHECK(decay_error(in, name, w, a_c / (2 * w) + b_c * w / 2) < 1e-6);
     }
     ttb_instance_free(in);
   }
