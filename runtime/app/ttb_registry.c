@@ -235,10 +235,10 @@ static void pass_progress(void *ctx) {
   while (fseek(fp, p->offset, SEEK_SET) == 0 && (n = fread(buf, 1, sizeof buf - 1, fp)) > 0) {
     char *line = buf, *end;
     buf[n] = '\0';
-    if (!strrchr(buf, '\n')) { /* a line not yet complete, or one too long to pass on */
-      if (n == sizeof buf - 1) p->offset += (long)n;
-      if (n == sizeof buf - 1) continue;
-      break;
+    if (!strrchr(buf, '\n')) {
+      if (n < sizeof buf - 1) break; /* a line not yet complete */
+      p->offset += (long)n;          /* one too long to pass on: skipped */
+      continue;
     }
     for (; (end = strchr(line, '\n')); line = end + 1) {
       *end = '\0';

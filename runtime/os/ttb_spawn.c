@@ -76,7 +76,7 @@ int ttb_spawn_wait(ttb_child *c, const char *what, ttb_error *err) {
 
 int ttb_spawn_wait_ticking(ttb_child *c, const char *what, void (*tick)(void *ctx), void *ctx,
                            ttb_error *err) {
-  const struct timespec pause = {0, 100000000L}; /* 0.1 s */
+  const struct timespec interval = {0, 100000000L}; /* 0.1 s */
   int status;
   pid_t got;
   if (c->in) fclose(c->in), c->in = NULL;
@@ -85,7 +85,7 @@ int ttb_spawn_wait_ticking(ttb_child *c, const char *what, void (*tick)(void *ct
       remember(0, c->pid);
       return ttb_fail(err, TTB_EGEN, "waiting for %s: %s", what, strerror(errno));
     }
-    if (got == 0) tick(ctx), nanosleep(&pause, NULL);
+    if (got == 0) tick(ctx), nanosleep(&interval, NULL);
   }
   remember(0, c->pid);
   if (tick) tick(ctx);
