@@ -24,11 +24,13 @@ struct Held {
   bool note;
 };
 
-std::mutex mu;  // guards all below: the main thread and the heartbeat write
+// Guards all below: the main thread and the heartbeat write. The heartbeat
+// runs on while the program exits, so what it reads is never destroyed.
+std::mutex &mu = *new std::mutex;
 Clock::time_point t0 = Clock::now();
 double threshold = 2, last_note = -1, last_line = 0;
-bool open = false;       // the threshold has passed: lines are written
-std::vector<Held> held;  // the lines before it (of the notes only the latest)
+bool open = false;                            // the threshold has passed: lines are written
+std::vector<Held> &held = *new std::vector<Held>;  // the lines before it (of the notes only the latest)
 
 double elapsed() { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
