@@ -1,5 +1,5 @@
 /*
- * bench_sweep: the paper's Figs. 9-11 sweep (examples/ttbi_speed.c: 1480
+ * bench_sweep: the paper's Figs. 9-11 sweep (studies/paper/ttbi_speed.c: 1480
  * crossings of the 112-state model ttbi, mu = 0.05 .. 3 step 0.01 x H_m = 0,
  * 5, 10, 20, 30) through the sweep engine of `ttb sweep`. Prints figures,
  * asserts nothing (the speed goal lives here, not in a test):

@@ -1,6 +1,6 @@
 #!/bin/sh
 # bench_sweep_mpi.sh [TTB [OUT]]: the paper's Figs. 9-11 sweep (1480 crossings
-# of ttbi, as examples/ttbi_speed.c runs it) with `ttb sweep` on 2 threads and
+# of ttbi, as studies/paper/ttbi_speed.c runs it) with `ttb sweep` on 2 threads and
 # with `mpirun -n 2` (one thread a rank, rank 0 also answering the other):
 # wall time of each, the process's and the sweep's own (as ttb prints it), and
 # whether the two CSVs are identical. Prints figures, asserts nothing.

@@ -1,7 +1,7 @@
 /*
  * ttb_sweep.h: a parameter study: one run of a model at every point of a
  * grid, and statistics of its outputs over each run. Shared by `ttb sweep`
- * and the studies (examples/ttbi_speed.c); how the points are spread over
+ * and the studies (studies/paper/ttbi_speed.c); how the points are spread over
  * threads and MPI ranks, and the result file, are ttb_sweep_run.h's.
  *
  * The grid is the product of its axes, each a parameter and its values:

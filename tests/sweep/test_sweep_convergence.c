@@ -1,6 +1,6 @@
 /*
  * test_sweep_convergence: the step control of the paper's Figs. 9-11 sweep
- * (examples/ttbi_speed.c: dopri5 at TTBI_SPEED_RTOL, TTBI_SPEED_ATOL) is
+ * (studies/paper/ttbi_speed.c: dopri5 at TTBI_SPEED_RTOL, TTBI_SPEED_ATOL) is
  * converged: on a subset of its grid (the slowest crossing, the two peaks
  * the paper quotes, and the fast end where the car body's acceleration peak
  * is hardest to resolve; all five H_m) every statistic is within 0.1 % of its
