@@ -12,7 +12,7 @@ target_link_libraries(ttbgen_core PUBLIC PkgConfig::GINAC libttb ttb_sandbox ttb
 file(GLOB generator_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 list(APPEND generator_sources ${CMAKE_SOURCE_DIR}/include/ttb/ttb_model.h
-     ${CMAKE_SOURCE_DIR}/include/ttb/ttb_spline.h ${CMAKE_SOURCE_DIR}/runtime/lib/ttb_spline.c)
+     ${CMAKE_SOURCE_DIR}/include/ttb/ttb_spline.h ${CMAKE_SOURCE_DIR}/runtime/lib/inputs/ttb_spline.c)
 list(SORT generator_sources)
 set(generator_identity "")
 foreach(f IN LISTS generator_sources)

@@ -11,32 +11,81 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # the target SUNDIALS' package defines for the KLU it was built with.
 find_package(SUNDIALS 6 REQUIRED COMPONENTS ${TTB_SUNDIALS_COMPONENTS})
 
+# The files are in one folder per group (docs/architecture.md): base/ (what
+# every group uses), instance/, inputs/, ode/, linalg/, records/, assess/ and
+# substructure/. The public headers are include/ttb's; the private ones
+# (ttb_stepper.h, ttb_klu.h, ttb_sub_data.h) are in the folders of the groups
+# that implement them, seen by the other groups' files.
+set(libttb_private ${CMAKE_CURRENT_SOURCE_DIR}/ode ${CMAKE_CURRENT_SOURCE_DIR}/linalg
+  ${CMAKE_CURRENT_SOURCE_DIR}/substructure)
+
 # The kernels a generated model with substructures calls (ttb_subsys.h,
 # ttb_substructure.h) and what they need: position-independent, so that the
 # generator links them into the model's shared object (generator/verify.cpp),
 # which then depends on no symbol of the program that loads it.
 add_library(ttb_kernels STATIC
-  ttb_status.c ttb_text.c
-  ttb_sub_spec.c ttb_sub_layout.c ttb_sub_pattern.c ttb_sub_assemble.c ttb_sub_kernels.c ttb_subsys.c)
+  base/ttb_status.c
+  base/ttb_text.c
+  substructure/ttb_sub_spec.c
+  substructure/ttb_sub_layout.c
+  substructure/ttb_sub_pattern.c
+  substructure/ttb_sub_assemble.c
+  substructure/ttb_sub_kernels.c
+  substructure/ttb_subsys.c)
 set_target_properties(ttb_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON C_EXTENSIONS OFF
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 target_include_directories(ttb_kernels PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/ttb> $<INSTALL_INTERFACE:include/ttb>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  PRIVATE ${libttb_private})
 target_link_libraries(ttb_kernels PUBLIC m)
-set_source_files_properties(ttb_sub_kernels.c ttb_subsys.c PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(substructure/ttb_sub_kernels.c substructure/ttb_subsys.c
+  PROPERTIES COMPILE_OPTIONS "-O3")
 
 add_library(libttb STATIC
-  ttb_names.c ttb_params.c ttb_hash.c ttb_random.c ttb_parallel.c
-  ttb_spline.c ttb_instance.c ttb_instance_inputs.c ttb_profile.c ttb_bridge_modes.c ttb_fe_beam.c ttb_irregularity.c ttb_rails.c ttb_psd.c
-  ttb_simulate.c ttb_integrate.c ttb_events.c ttb_rk4.c ttb_dopri5.c ttb_bdf.c ttb_newmark.c
-  ttb_dense.c ttb_klu.c ttb_band.c ttb_static.c ttb_modes.c
-  ttb_history.c ttb_decimate.c ttb_recorder.c ttb_event_log.c ttb_summary.c ttb_fs.c ttb_fileset.c ttb_csv.c ttb_table.c
-  ttb_en1991.c ttb_sperling.c ttb_comfort.c ttb_sample.c ttb_number.c)
+  base/ttb_names.c
+  base/ttb_hash.c
+  base/ttb_random.c
+  base/ttb_parallel.c
+  base/ttb_number.c
+  instance/ttb_params.c
+  instance/ttb_instance.c
+  instance/ttb_instance_inputs.c
+  instance/ttb_simulate.c
+  inputs/ttb_spline.c
+  inputs/ttb_profile.c
+  inputs/ttb_bridge_modes.c
+  inputs/ttb_irregularity.c
+  inputs/ttb_rails.c
+  inputs/ttb_psd.c
+  ode/ttb_integrate.c
+  ode/ttb_events.c
+  ode/ttb_event_log.c
+  ode/ttb_rk4.c
+  ode/ttb_dopri5.c
+  ode/ttb_bdf.c
+  ode/ttb_newmark.c
+  ode/ttb_static.c
+  linalg/ttb_dense.c
+  linalg/ttb_klu.c
+  linalg/ttb_band.c
+  linalg/ttb_modes.c
+  linalg/ttb_fe_beam.c
+  records/ttb_history.c
+  records/ttb_decimate.c
+  records/ttb_recorder.c
+  records/ttb_summary.c
+  records/ttb_fs.c
+  records/ttb_fileset.c
+  records/ttb_csv.c
+  records/ttb_table.c
+  assess/ttb_en1991.c
+  assess/ttb_sperling.c
+  assess/ttb_comfort.c
+  assess/ttb_sample.c)
 set_target_properties(libttb PROPERTIES OUTPUT_NAME ttb C_EXTENSIONS OFF)
 target_include_directories(libttb PUBLIC
   $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include/ttb> $<INSTALL_INTERFACE:include/ttb>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  PRIVATE ${libttb_private})
 target_link_libraries(libttb PUBLIC ttb_kernels m Threads::Threads PRIVATE PkgConfig::LAPACKE PkgConfig::FFTW3
   SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunmatrixsparse
   SUNDIALS::sunlinsoldense SUNDIALS::sunlinsolklu SUNDIALS::KLU)
@@ -44,4 +93,5 @@ add_library(ttb::ttb ALIAS libttb)
 if(TTB_SANITIZE) # a program linking the installed libttb needs the runtimes too
   target_link_options(libttb INTERFACE ${TTB_SANITIZE_FLAGS})
 endif()
-set_source_files_properties(ttb_integrate.c ttb_rk4.c ttb_dopri5.c ttb_newmark.c PROPERTIES COMPILE_OPTIONS "-O3")
+set_source_files_properties(ode/ttb_integrate.c ode/ttb_rk4.c ode/ttb_dopri5.c ode/ttb_newmark.c
+  PROPERTIES COMPILE_OPTIONS "-O3")

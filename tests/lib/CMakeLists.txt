@@ -28,7 +28,7 @@ add_test(NAME bridges_band COMMAND test_band)
 add_executable(test_klu test_klu.c)
 set_target_properties(test_klu PROPERTIES C_EXTENSIONS OFF)
 target_link_libraries(test_klu PRIVATE libttb)
-target_include_directories(test_klu PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib)
+target_include_directories(test_klu PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib/linalg)
 add_test(NAME runtime_klu COMMAND test_klu)
 
 # Stands in for ttbgen in the registry and command-line tests.
