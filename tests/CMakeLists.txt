@@ -7,6 +7,7 @@ set(expect_failure ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 add_subdirectory(lib)       # runtime/lib (and, over its helpers, registry, run, plot, sweep units)
 add_subdirectory(generator) # generator/ and generated/
 add_subdirectory(models)    # the shipped models (models/, generated/)
+add_subdirectory(app)       # runtime/app
 add_subdirectory(commands)  # runtime/commands: the ttb program end to end
 add_subdirectory(fit)       # runtime/fit
 add_subdirectory(paper)     # the paper's model against its references

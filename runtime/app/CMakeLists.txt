@@ -10,7 +10,7 @@ target_link_libraries(ttb_registry PUBLIC libttb ttb_os PRIVATE ${CMAKE_DL_LIBS}
 target_compile_definitions(ttb_registry PRIVATE TTB_VERSION="${PROJECT_VERSION}")
 
 # ttb_app: the run job and what the commands share, over the registry.
-add_library(ttb_app STATIC ttb_run.c ttb_cli.c)
+add_library(ttb_app STATIC ttb_run.c ttb_cli.c ttb_options.c)
 set_target_properties(ttb_app PROPERTIES C_EXTENSIONS OFF)
 target_link_libraries(ttb_app PUBLIC ttb_registry ttb_models PRIVATE ttb_plot)
 add_library(ttb::app ALIAS ttb_app)

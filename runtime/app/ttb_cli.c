@@ -18,16 +18,6 @@ int ttb_cli_usage(const char *fmt, const char *arg) {
   return TTB_EXIT_USAGE;
 }
 
-int ttb_cli_help(int argc, char **argv, const char *usage) {
-  int i;
-  for (i = 0; i < argc; i++)
-    if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-      fputs(usage, stdout);
-      return 1;
-    }
-  return 0;
-}
-
 int ttb_cli_number(const char *opt, const char *s, double *v) {
   if (ttb_number(s, v)) {
     fprintf(stderr, "ttb: %s expects a number, got '%s'\n", opt, s);
@@ -36,7 +26,8 @@ int ttb_cli_number(const char *opt, const char *s, double *v) {
   return 0;
 }
 
-int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_opts *o) {
+int ttb_cli_integrate_option(void *integ, const char *opt, const char *value) {
+  ttb_integrate_opts *o = integ;
   double *num = NULL;
   if (strcmp(opt, "--method") == 0) {
     if (!(o->method = ttb_stepper_find(value))) {
@@ -44,13 +35,13 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
       snprintf(msg, sizeof msg, "unknown method '%.100s' (%s)", value, ttb_stepper_names());
       return ttb_cli_usage("%s", msg);
     }
-    return 1;
+    return 0;
   }
   if (strcmp(opt, "--linear-solver") == 0) {
     int ls = ttb_linear_solver_find(value);
     if (ls < 0) return ttb_cli_usage("unknown linear solver '%s' (auto, dense or sparse)", value);
     o->linear_solver = (ttb_linear_solver)ls;
-    return 1;
+    return 0;
   }
   if (strcmp(opt, "--max-order") == 0) {
     double q;
@@ -58,7 +49,7 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     if (q != floor(q) || q < 1 || q > 5)
       return ttb_cli_usage("--max-order takes an order 1 to 5, got '%s'", value);
     o->max_order = (int)q;
-    return 1;
+    return 0;
   }
   if (strcmp(opt, "--max-steps") == 0) {
     double n;
@@ -66,7 +57,7 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     if (n != floor(n) || n < 1 || n > 1e15)
       return ttb_cli_usage("--max-steps takes a whole number of steps 1 to 1e15, got '%s'", value);
     o->max_steps = (long)n;
-    return 1;
+    return 0;
   }
   if (strcmp(opt, "--hht-alpha") == 0) {
     double a;
@@ -74,14 +65,14 @@ int ttb_cli_integrate_option(const char *opt, const char *value, ttb_integrate_o
     if (!(a >= TTB_HHT_ALPHA_MIN && a <= 0.0))
       return ttb_cli_usage("--hht-alpha takes an alpha from -1/3 to 0, got '%s'", value);
     o->hht_alpha = a;
-    return 1;
+    return 0;
   }
   if (strcmp(opt, "--dt") == 0) num = &o->dt;
   else if (strcmp(opt, "--rtol") == 0) num = &o->rtol;
   else if (strcmp(opt, "--atol") == 0) num = &o->atol;
   else if (strcmp(opt, "--out-dt") == 0) num = &o->out_dt;
-  else return 0;
-  return ttb_cli_number(opt, value, num) ? TTB_EXIT_USAGE : 1;
+  else return ttb_cli_usage("unknown option %s", opt); /* a table's row of another option */
+  return ttb_cli_number(opt, value, num) ? TTB_EXIT_USAGE : 0;
 }
 
 int ttb_cli_plain_path(const char *what, const char *path) {
@@ -102,11 +93,16 @@ const char *ttb_cli_folder(const char *opt, const char *value) {
   return ttb_cli_plain_path(opt, value) ? NULL : value;
 }
 
-int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs,
-                         ttb_setlist *modes) {
+int ttb_cli_folder_option(void *out, const char *opt, const char *value) {
+  const char *dir = ttb_cli_folder(opt, value);
+  if (!dir) return TTB_EXIT_USAGE;
+  *(const char **)out = dir;
+  return 0;
+}
+
+int ttb_cli_input_option(void *list, const char *opt, const char *value) {
   const char *eq = strchr(value, '='), *comma = eq ? strchr(eq, ',') : NULL;
-  int is_modes = modes && strcmp(opt, "--modes") == 0;
-  if (!is_modes && strcmp(opt, "--input") != 0) return 0;
+  int is_modes = strcmp(opt, "--modes") == 0;
   if (!eq || eq == value || !eq[1])
     return ttb_cli_usage(is_modes ? "--modes takes NAME=MODES.csv,SHAPES.csv (e.g. "
                                     "bridge=modes.csv,shapes.csv), got '%s'"
@@ -114,22 +110,31 @@ int ttb_cli_input_option(const char *opt, const char *value, ttb_setlist *inputs
                          value);
   if (is_modes && (!comma || comma == eq + 1 || !comma[1] || strchr(comma + 1, ',')))
     return ttb_cli_usage("--modes takes NAME=MODES.csv,SHAPES.csv: two files, got '%s'", value);
-  if (ttb_setlist_add(is_modes ? modes : inputs, value))
-    return ttb_cli_usage("%s", "out of memory");
-  return 1;
+  if (ttb_setlist_add(list, value)) return ttb_cli_usage("%s", "out of memory");
+  return 0;
 }
 
-int ttb_cli_arg_option(const char *opt, const char *value, ttb_cli_args *a) {
+int ttb_cli_arg_option(void *args, const char *opt, const char *value) {
+  ttb_cli_args *a = args;
   ttb_error err;
   int i;
-  if (strcmp(opt, "--arg") != 0) return 0;
+  (void)opt; /* its one row: --arg */
   if (a->n == TTB_MODEL_MAX_ARGS) return ttb_cli_usage("%s", "too many --arg (at most 64)");
   if (ttb_model_arg_parse(value, &a->v[a->n], &err)) return ttb_cli_usage("%s", err.msg);
   for (i = 0; i < a->n; i++)
     if (strcmp(a->v[i].name, a->v[a->n].name) == 0)
       return ttb_cli_usage("--arg %s: given twice", a->v[i].name);
   a->n++;
-  return 1;
+  return 0;
+}
+
+void ttb_cli_stem(const char *path, char *buf, size_t size) {
+  const char *base = strrchr(path, '/');
+  size_t n;
+  base = base ? base + 1 : path;
+  n = strlen(base);
+  if (n > 4 && strcmp(base + n - 4, ".lua") == 0) n -= 4;
+  snprintf(buf, size, "%.*s", (int)(n < size ? n : size - 1), base);
 }
 
 int ttb_cli_open(const char *arg, ttb_model_handle *h) { return ttb_cli_open_args(arg, NULL, h); }
@@ -184,6 +189,11 @@ int ttb_setlist_read(ttb_setlist *l, const char *path) {
     line = next;
   }
   return 0;
+}
+
+int ttb_cli_set_file_option(void *sets, const char *opt, const char *value) {
+  (void)opt; /* its one row: --set-file */
+  return ttb_setlist_read(sets, value) ? EXIT_FAILURE : 0;
 }
 
 void ttb_setlist_free(ttb_setlist *l) {

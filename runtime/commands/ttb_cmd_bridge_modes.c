@@ -20,31 +20,14 @@
 #define TWO_PI 6.283185307179586
 #define PI 3.14159265358979323846
 
-static const char usage[] =
+static const char head[] =
     "usage: ttb bridge-modes --spans L1,L2,... --EI EI --mu MU [options]\n"
     "  the natural modes of a continuous Euler-Bernoulli beam over several spans (finite\n"
     "  elements, Hermite cubics, consistent mass; LAPACK's banded generalised eigensolver\n"
     "  dsbgvx and inverse iteration, memory growing with the unknowns), written\n"
     "  as OUT/modes.csv and OUT/shapes.csv, the files ttb run --modes NAME=modes.csv,\n"
-    "  shapes.csv reads (docs/bridges.md). The beam starts at x = 0 at the first support.\n"
-    "  --spans L1,L2,...  span lengths [m] (up to 100 spans, each 0.5 to 1000 m)\n"
-    "  --EI EI            bending stiffness [N m^2] (1e4 to 1e15)\n"
-    "  --mu MU            mass per length [kg/m] (1 to 1e6)\n"
-    "  --supports S,...   one per support from x = 0 (spans + 1 of them; default all pinned):\n"
-    "                       pinned, fixed, free, elastic:KV[:KR] (vertical stiffness KV\n"
-    "                       [N/m], rotational KR [N m/rad], default 0)\n"
-    "  --modes N          how many modes (default 8)\n"
-    "  --zeta Z           the damping ratio of every mode (default 0.02)\n"
-    "  --rayleigh Z:F1:F2 Rayleigh damping C = a M + b K with the ratio Z at F1 and F2 Hz:\n"
-    "                     zeta_j = a / (2 w_j) + b w_j / 2, a = 2 Z w1 w2 / (w1 + w2),\n"
-    "                     b = 2 Z / (w1 + w2) (instead of --zeta)\n"
-    "  --elements E       per span (default 50; at most 50000 unknowns, 2 per node, in all;\n"
-  "                     the frequencies err by about\n"
-    "                     (beta l)^4 / 1440, beta l = pi / elements per half-wave)\n"
-    "  --lines R,L        rail lines over the deck, distinct (default R,L: the shipped\n"
-    "                     models')\n"
-    "  --dx H             spacing of the shape samples [m] (default: the shortest span / 400)\n"
-    "  --out DIR          (default out/)\n"
+    "  shapes.csv reads (docs/bridges.md). The beam starts at x = 0 at the first support.\n";
+static const char tail[] =
     "  A frequency or modal mass that is not positive and finite (supports far stiffer\n"
     "  than the beam) stops the command; nothing is written.\n";
 
@@ -133,54 +116,86 @@ static int lines(const char *s, options *o) {
   return -1;
 }
 
-static int whole(const char *opt, const char *val, int lo, int hi, int *out) {
-  double v;
-  if (ttb_cli_number(opt, val, &v)) return TTB_EXIT_USAGE;
-  if (!(v >= lo && v <= hi && v == floor(v))) {
-    fprintf(stderr, "ttb: %s %s: a whole number from %d to %d\n", opt, val, lo, hi);
-    return TTB_EXIT_USAGE;
-  }
-  *out = (int)v;
+static int spans_option(void *o, const char *opt, const char *value) {
+  options *b = o;
+  (void)opt;
+  if ((b->nspan = numbers(value, b->span, MAX_SPANS)) < 0)
+    return ttb_cli_usage("--spans takes up to 100 lengths L1,L2,... [m], got '%s'", value);
   return 0;
 }
 
-static int parse(int argc, char **argv, options *o) {
-  int i, rc = 0;
-  for (i = 0; i < argc && rc == 0; i += 2) {
-    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    double z[3];
-    if (!v || strncmp(a, "--", 2) != 0)
-      return ttb_cli_usage(v ? "unexpected argument '%s'" : "option %s needs a value", a);
-    if (strcmp(a, "--spans") == 0) {
-      if ((o->nspan = numbers(v, o->span, MAX_SPANS)) < 0)
-        return ttb_cli_usage("--spans takes up to 100 lengths L1,L2,... [m], got '%s'", v);
-    } else if (strcmp(a, "--EI") == 0) rc = ttb_cli_number(a, v, &o->EI);
-    else if (strcmp(a, "--mu") == 0) rc = ttb_cli_number(a, v, &o->mu);
-    else if (strcmp(a, "--supports") == 0) {
-      if (supports(v, o))
-        return ttb_cli_usage("--supports takes pinned, fixed, free or elastic:KV[:KR] for each "
-                             "support, got '%s'", v);
-    } else if (strcmp(a, "--modes") == 0) rc = whole(a, v, 1, 10000, &o->modes);
-    else if (strcmp(a, "--elements") == 0) rc = whole(a, v, 1, 1000, &o->elements);
-    else if (strcmp(a, "--zeta") == 0) rc = ttb_cli_number(a, v, &o->zeta), o->rayleigh = 0;
-    else if (strcmp(a, "--rayleigh") == 0) {
-      char text[128];
-      snprintf(text, sizeof text, "%s", v);
-      for (char *c = text; *c; c++) if (*c == ':') *c = ',';
-      if (numbers(text, z, 3) != 3 || !(z[1] > 0 && z[2] > z[1] && z[2] <= 1e5))
-        return ttb_cli_usage("--rayleigh takes ZETA:F1:F2, 0 < F1 < F2 <= 1e5 [Hz], got '%s'", v);
-      o->zeta = z[0], o->f1 = z[1], o->f2 = z[2], o->rayleigh = 1;
-    } else if (strcmp(a, "--lines") == 0) {
-      if (lines(v, o))
-        return ttb_cli_usage("--lines takes up to 16 distinct names (letters, digits, _), got "
-                             "'%s'", v);
-    } else if (strcmp(a, "--dx") == 0) rc = ttb_cli_number(a, v, &o->dx);
-    else if (strcmp(a, "--out") == 0) {
-      if (!(o->out = ttb_cli_folder(a, v))) return TTB_EXIT_USAGE;
-    }
-    else return ttb_cli_usage("unknown option %s", a);
-  }
-  if (rc) return TTB_EXIT_USAGE;
+static int supports_option(void *o, const char *opt, const char *value) {
+  (void)opt;
+  if (supports(value, o))
+    return ttb_cli_usage("--supports takes pinned, fixed, free or elastic:KV[:KR] for each "
+                         "support, got '%s'", value);
+  return 0;
+}
+
+/* --zeta Z: the ratio of every mode, instead of --rayleigh. */
+static int zeta_option(void *o, const char *opt, const char *value) {
+  options *b = o;
+  b->rayleigh = 0;
+  return ttb_cli_number(opt, value, &b->zeta) ? TTB_EXIT_USAGE : 0;
+}
+
+static int rayleigh_option(void *o, const char *opt, const char *value) {
+  options *b = o;
+  char text[128];
+  double z[3];
+  (void)opt;
+  snprintf(text, sizeof text, "%s", value);
+  for (char *c = text; *c; c++) if (*c == ':') *c = ',';
+  if (numbers(text, z, 3) != 3 || !(z[1] > 0 && z[2] > z[1] && z[2] <= 1e5))
+    return ttb_cli_usage("--rayleigh takes ZETA:F1:F2, 0 < F1 < F2 <= 1e5 [Hz], got '%s'", value);
+  b->zeta = z[0], b->f1 = z[1], b->f2 = z[2], b->rayleigh = 1;
+  return 0;
+}
+
+static int lines_option(void *o, const char *opt, const char *value) {
+  (void)opt;
+  if (lines(value, o))
+    return ttb_cli_usage("--lines takes up to 16 distinct names (letters, digits, _), got "
+                         "'%s'", value);
+  return 0;
+}
+
+/* With help: 1 when argv holds --help (the usage printed), else 0. Without:
+   argv's options into o, and 0 or the exit status (printed). */
+static int parse(int argc, char **argv, options *o, int help) {
+  const ttb_option table[] = {
+      TTB_OPTION_CALL("--spans", o, spans_option,
+       "  --spans L1,L2,...  span lengths [m] (up to 100 spans, each 0.5 to 1000 m)\n"),
+      TTB_OPTION_NUMBER("--EI", &o->EI,
+       "  --EI EI            bending stiffness [N m^2] (1e4 to 1e15)\n"),
+      TTB_OPTION_NUMBER("--mu", &o->mu, "  --mu MU            mass per length [kg/m] (1 to 1e6)\n"),
+      TTB_OPTION_CALL("--supports", o, supports_option,
+       "  --supports S,...   one per support from x = 0 (spans + 1 of them; default all pinned):\n"
+       "                       pinned, fixed, free, elastic:KV[:KR] (vertical stiffness KV\n"
+       "                       [N/m], rotational KR [N m/rad], default 0)\n"),
+      TTB_OPTION_WHOLE("--modes", &o->modes, 1, 10000,
+       "  --modes N          how many modes (default 8)\n"),
+      TTB_OPTION_CALL("--zeta", o, zeta_option,
+       "  --zeta Z           the damping ratio of every mode (default 0.02)\n"),
+      TTB_OPTION_CALL("--rayleigh", o, rayleigh_option,
+       "  --rayleigh Z:F1:F2 Rayleigh damping C = a M + b K with the ratio Z at F1 and F2 Hz:\n"
+       "                     zeta_j = a / (2 w_j) + b w_j / 2, a = 2 Z w1 w2 / (w1 + w2),\n"
+       "                     b = 2 Z / (w1 + w2) (instead of --zeta)\n"),
+      TTB_OPTION_WHOLE("--elements", &o->elements, 1, 1000,
+       "  --elements E       per span (default 50; at most 50000 unknowns, 2 per node, in all;\n"
+       "                     the frequencies err by about\n"
+       "                     (beta l)^4 / 1440, beta l = pi / elements per half-wave)\n"),
+      TTB_OPTION_CALL("--lines", o, lines_option,
+       "  --lines R,L        rail lines over the deck, distinct (default R,L: the shipped\n"
+       "                     models')\n"),
+      TTB_OPTION_NUMBER("--dx", &o->dx,
+       "  --dx H             spacing of the shape samples [m] (default: the shortest span / 400)\n"),
+      TTB_CLI_OUT_OPTION(&o->out,
+       "  --out DIR          (default out/)\n"),
+  };
+  int rc;
+  if (help) return ttb_options_help(argc, argv, head, table, TTB_OPTIONS(table), tail);
+  if ((rc = ttb_options_parse(table, TTB_OPTIONS(table), argc, argv, NULL, 0))) return rc;
   if (!o->nspan || !(o->EI != 0) || !(o->mu != 0))
     return ttb_cli_usage("%s", "give the bridge: --spans L1,L2,... --EI EI --mu MU");
   if (!o->nsupport)
@@ -248,11 +263,11 @@ int ttb_cmd_bridge_modes(int argc, char **argv) {
   char mpath[8192], spath[8192], comment[512];
   long nx, i;
   int rc, s, j;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
   memset(&o, 0, sizeof o);
   o.modes = 8, o.elements = 50, o.zeta = 0.02, o.out = "out";
   lines("R,L", &o);
-  if ((rc = parse(argc, argv, &o))) return rc;
+  if (parse(argc, argv, &o, 1)) return 0;
+  if ((rc = parse(argc, argv, &o, 0))) return rc;
   b.nspan = o.nspan, b.span = o.span, b.support = o.support, b.EI = o.EI, b.mu = o.mu;
   b.elements = o.elements;
   if (ttb_fe_beam_modes(&b, o.modes, &md, &err)) {

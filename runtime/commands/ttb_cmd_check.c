@@ -15,7 +15,7 @@
 #include "ttb_sandbox.h"
 #include "ttb_sperling.h"
 
-static const char usage[] =
+static const char head[] =
     "usage: ttb check BRIDGE.lua [options]\n"
     "  the EN 1991-2 (6.4.6) dynamic check of a simply supported bridge against the ten\n"
     "  HSLM-A trains as moving axle loads (or coupled vehicles), at every speed from the\n"
@@ -27,20 +27,7 @@ static const char usage[] =
     "  _disp.png (envelopes, resonance speeds n0 D / i marked) and OUT/NAME_check_sweep.csv\n"
     "  (every crossing; with coupled vehicles one such file per train, _A1 ... _A10), NAME the\n"
     "  bridge file's name; the bridge file format is in docs/check.md. Exit status 0 when the\n"
-    "  bridge passes, 3 when it fails a criterion.\n"
-    "  --vehicles V       moving_forces (default, or the bridge file's vehicles key): the trains\n"
-    "                     as axle loads; coupled: as vehicles (car bodies and bogies on their\n"
-    "                     suspensions, wheelsets on the deck; docs/hslm.md), one generated model\n"
-    "                     per train, and the report adds the passengers' comfort: the peak\n"
-    "                     car-body acceleration against EN 1990 Table A2.9 and Sperling's Wz\n"
-    "                     (and OUT/NAME_check_comfort.png)\n"
-    TTB_CLI_INTEGRATE_USAGE
-    "                     (default dopri5, rtol 1e-4, atol: the top mode's amplitude of 1e-3 x the\n"
-    "                     acceleration limit)\n"
-    "  --out DIR          output directory (default out/)\n"
-    "  --threads N        worker threads (default: every core)\n"
-    "  --resume           keep the crossings of an interrupted check of the same bridge\n"
-    TTB_SANDBOX_HELP;
+    "  bridge passes, 3 when it fails a criterion.\n";
 
 #define EXIT_FAILS 3
 
@@ -49,56 +36,45 @@ typedef struct args {
   ttb_check_opts o;
 } args;
 
-static int parse(int argc, char **argv, args *a) {
+/* --vehicles V into the const char * *vehicles: moving_forces or coupled. */
+static int vehicles_option(void *vehicles, const char *opt, const char *value) {
+  (void)opt;
+  if (strcmp(value, "moving_forces") != 0 && strcmp(value, "coupled") != 0)
+    return ttb_cli_usage("--vehicles %s: moving_forces or coupled", value);
+  *(const char **)vehicles = value;
+  return 0;
+}
+
+/* With help: 1 when argv holds --help (the usage printed), else 0. Without:
+   argv's bridge file and options into a, and 0 or the exit status (printed). */
+static int parse(int argc, char **argv, args *a, int help) {
+  const ttb_option options[] = {
+      TTB_OPTION_CALL("--vehicles", &a->vehicles, vehicles_option,
+       "  --vehicles V       moving_forces (default, or the bridge file's vehicles key): the trains\n"
+       "                     as axle loads; coupled: as vehicles (car bodies and bogies on their\n"
+       "                     suspensions, wheelsets on the deck; docs/hslm.md), one generated model\n"
+       "                     per train, and the report adds the passengers' comfort: the peak\n"
+       "                     car-body acceleration against EN 1990 Table A2.9 and Sperling's Wz\n"
+       "                     (and OUT/NAME_check_comfort.png)\n"),
+      TTB_CLI_INTEGRATE_OPTIONS(&a->o.integ, &a->o.user_atol),
+      TTB_OPTION_TEXT("                     (default dopri5, rtol 1e-4, atol: the top mode's amplitude of 1e-3 x the\n"
+       "                     acceleration limit)\n"),
+      TTB_CLI_OUT_OPTION(&a->out, "  --out DIR          output directory (default out/)\n"),
+      TTB_OPTION_WHOLE("--threads", &a->o.threads, 1, 256,
+       "  --threads N        worker threads (default: every core)\n"),
+      TTB_OPTION_FLAG("--resume", &a->o.resume,
+       "  --resume           keep the crossings of an interrupted check of the same bridge\n"),
+  };
   ttb_error err;
-  double v;
-  int i, used;
-  for (i = 0; i < argc; i++) {
-    const char *o = argv[i];
-    if (strcmp(o, "--resume") == 0) {
-      a->o.resume = 1;
-      continue;
-    }
-    if (strncmp(o, "--", 2) != 0) {
-      if (a->bridge) return ttb_cli_usage("unexpected argument '%s'", o);
-      a->bridge = o;
-      continue;
-    }
-    if (i + 1 >= argc) return ttb_cli_usage("option %s needs a value", o);
-    if ((used = ttb_cli_integrate_option(o, argv[i + 1], &a->o.integ)) == TTB_EXIT_USAGE)
-      return used;
-    if (used) {
-      a->o.user_atol |= strcmp(o, "--atol") == 0;
-      i++;
-    } else if (strcmp(o, "--out") == 0) {
-      if (!(a->out = ttb_cli_folder(o, argv[++i]))) return TTB_EXIT_USAGE;
-    } else if (strcmp(o, "--vehicles") == 0) {
-      a->vehicles = argv[++i];
-      if (strcmp(a->vehicles, "moving_forces") != 0 && strcmp(a->vehicles, "coupled") != 0)
-        return ttb_cli_usage("--vehicles %s: moving_forces or coupled", a->vehicles);
-    } else if (strcmp(o, "--threads") == 0) {
-      if (ttb_cli_number(o, argv[++i], &v)) return TTB_EXIT_USAGE;
-      if (!(v >= 1.0 && v <= 256.0 && v == floor(v)))
-        return ttb_cli_usage("--threads %s: a whole number from 1 to 256", argv[i]);
-      a->o.threads = (int)v;
-    } else {
-      return ttb_cli_usage("unknown option %s", o);
-    }
-  }
+  int rc;
+  if (help) return ttb_options_help(argc, argv, head, options, TTB_OPTIONS(options),
+                                    TTB_SANDBOX_HELP);
+  if ((rc = ttb_options_parse(options, TTB_OPTIONS(options), argc, argv, &a->bridge, 1)))
+    return rc;
   if (!a->bridge) return ttb_cli_usage("%s", "name the bridge file: ttb check BRIDGE.lua");
   if (ttb_cli_plain_path("the bridge file", a->bridge)) return TTB_EXIT_USAGE;
   if (ttb_integrate_check(&a->o.integ, &err)) return ttb_cli_usage("%s", err.msg);
   return 0;
-}
-
-/* The report's stem: the bridge file's name without folder and .lua. */
-static void stem(const char *path, char *buf, size_t size) {
-  const char *base = strrchr(path, '/');
-  size_t n;
-  base = base ? base + 1 : path;
-  n = strlen(base);
-  if (n > 4 && strcmp(base + n - 4, ".lua") == 0) n -= 4;
-  snprintf(buf, size, "%.*s", (int)(n < size ? n : size - 1), base);
 }
 
 static void summary(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb_check_result *r) {
@@ -143,7 +119,7 @@ static int open_models(int coupled, ttb_model_handle *h, const ttb_model **model
   for (j = 0; j < TTB_HSLM_TRAINS; j++) {
     args.n = 0;
     snprintf(train, sizeof train, "TRAIN=%d", j + 1);
-    if (ttb_cli_arg_option("--arg", train, &args) != 1 || ttb_cli_open_args(path, &args, &h[j]))
+    if (ttb_cli_arg_option(&args, "--arg", train) || ttb_cli_open_args(path, &args, &h[j]))
       return -1;
     models[j] = h[j].model;
   }
@@ -160,18 +136,18 @@ int ttb_cmd_check(int argc, char **argv) {
   ttb_error err;
   char lib[4096], name[256], sweep_path[4096];
   int rc, j;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
   memset(&a, 0, sizeof a);
   a.out = "out";
   ttb_check_defaults(&a.o);
-  if ((rc = parse(argc, argv, &a))) return rc;
+  if (parse(argc, argv, &a, 1)) return 0;
+  if ((rc = parse(argc, argv, &a, 0))) return rc;
   ttb_library_path(lib, sizeof lib);
   if (ttb_bridge_load(a.bridge, &b, &err) || ttb_hslm_load(lib, trains, &err)) {
     fprintf(stderr, "ttb: %s\n", err.msg);
     return EXIT_FAILURE;
   }
   if (a.vehicles) b.coupled = strcmp(a.vehicles, "coupled") == 0;
-  stem(a.bridge, name, sizeof name);
+  ttb_cli_stem(a.bridge, name, sizeof name);
   if (ttb_pathf(sweep_path, "%s/%s_check_sweep.csv", a.out, name))
     return ttb_cli_usage("--out %s: the path is too long", a.out);
   if (ttb_mkdirs(a.out, &err)) {

@@ -12,29 +12,17 @@
 #include "ttb_sandbox.h"
 #include "ttb_shipped.h"
 
-static const char usage[] =
+static const char head[] =
     "usage: ttb fit FIT.lua [--out DIR] [--threads N] [--check-gradient] [--quiet]\n"
     "                       [--arg NAME=VALUE]...\n"
     "  fits the parameters named in FIT.lua (docs/fit.md describes the file) and writes\n"
     "  DIR/<fit>_fit.txt (name=value, for `ttb run MODEL $(sed 's/^/--set /' FILE | grep -v '#')`),\n"
-    "  DIR/<fit>_residuals.csv and DIR/<fit>_fit.png (default DIR: out)\n"
-    "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
-    "                    at the start values, then stop\n"
-    TTB_CLI_ARG_USAGE
+    "  DIR/<fit>_residuals.csv and DIR/<fit>_fit.png (default DIR: out)\n";
+static const char tail[] =
     "  A time history's columns must be in s and in its output's unit. When the runs at the\n"
     "  fitted values read an input beyond its profile, the report is printed, not written,\n"
     "  and the exit status is 1.\n"
     TTB_SANDBOX_HELP;
-
-/* The fit file's name without directory and .lua. */
-static void base_name(const char *path, char *buf, size_t size) {
-  const char *b = strrchr(path, '/');
-  size_t n;
-  b = b ? b + 1 : path;
-  n = strlen(b);
-  if (n > 4 && strcmp(b + n - 4, ".lua") == 0) n -= 4;
-  snprintf(buf, size, "%.*s", (int)n, b);
-}
 
 static int check_gradient(const ttb_fit_problem *pb) {
   double *theta = malloc(sizeof(double) * (size_t)pb->nf * 2), *rel;
@@ -51,8 +39,17 @@ static int check_gradient(const ttb_fit_problem *pb) {
 
 int ttb_cmd_fit(int argc, char **argv) {
   const char *file = NULL, *out_dir = "out";
-  int i, used, threads = -1, gradient = 0, quiet = 0, rc = 1;
+  int threads = -1, gradient = 0, quiet = 0, rc = 1;
   ttb_cli_args margs = {0};
+  const ttb_option options[] = {
+      TTB_OPTION_FLAG("--check-gradient", &gradient,
+       "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
+       "                    at the start values, then stop\n"),
+      TTB_CLI_ARG_OPTION(&margs),
+      TTB_CLI_OUT_OPTION(&out_dir, NULL),
+      TTB_OPTION_WHOLE("--threads", &threads, 0, 256, NULL),
+      TTB_OPTION_FLAG("--quiet", &quiet, NULL),
+  };
   ttb_fit_spec spec;
   ttb_fit_problem pb;
   ttb_fit_result res;
@@ -60,28 +57,10 @@ int ttb_cmd_fit(int argc, char **argv) {
   ttb_error err;
   char name[256];
   FILE *log;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
-  for (i = 0; i < argc; i++) {
-    if (strcmp(argv[i], "--check-gradient") == 0) gradient = 1;
-    else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
-    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
-      if (!(out_dir = ttb_cli_folder(argv[i], argv[i + 1]))) return TTB_EXIT_USAGE;
-      i++;
-    } else if (strcmp(argv[i], "--threads") == 0 && i + 1 < argc) threads = atoi(argv[++i]);
-    else if (i + 1 < argc && (used = ttb_cli_arg_option(argv[i], argv[i + 1], &margs)) != 0) {
-      if (used == TTB_EXIT_USAGE) return used;
-      i++;
-    }
-    else if (argv[i][0] != '-' && !file) file = argv[i];
-    else {
-      fprintf(stderr, "ttb fit: unexpected argument '%s'\n%s", argv[i], usage);
-      return 2;
-    }
-  }
-  if (!file) {
-    fputs(usage, stderr);
-    return 2;
-  }
+  if (ttb_options_help(argc, argv, head, options, TTB_OPTIONS(options), tail)) return 0;
+  if ((rc = ttb_options_parse(options, TTB_OPTIONS(options), argc, argv, &file, 1))) return rc;
+  rc = 1;
+  if (!file) return ttb_cli_usage("%s", "name the fit file: ttb fit FIT.lua");
   if (ttb_cli_plain_path("the fit file", file)) return TTB_EXIT_USAGE;
   log = quiet ? NULL : stdout;
   if (ttb_fit_spec_load(file, &spec, &err)) {
@@ -99,7 +78,7 @@ int ttb_cmd_fit(int argc, char **argv) {
     goto close;
   }
   if (threads >= 0) pb.threads = threads;
-  base_name(file, name, sizeof name);
+  ttb_cli_stem(file, name, sizeof name);
   if (log)
     fprintf(log, "%s: model %s, %d parameters, %ld observations in %d data sets, %d runs\n",
             file, h.model->name, pb.nf, pb.nobs, pb.ndata, pb.nruns);

@@ -8,15 +8,13 @@
 #include "ttb_instance.h"
 #include "ttb_names.h"
 
-static const char usage[] =
-    "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]...\n"
+#define INFO_USAGE "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]..."
+static const char head[] =
+    INFO_USAGE "\n"
     "  prints the sizes, mass-matrix kind, structural arguments (with the values it\n"
     "  was generated with), coordinates, parameters (with overrides), outputs, inputs\n"
     "  and reports (quantities of the parameters) of MODEL; a run of 50 or more\n"
-    "  coordinates without a meaning (a substructure's DOFs) by its ends\n"
-    "  --set NAME=VALUE   override a parameter (repeatable)\n"
-    TTB_CLI_ARG_USAGE;
-#define INFO_USAGE "usage: ttb info MODEL [--set NAME=VALUE]... [--arg NAME=VALUE]..." 
+    "  coordinates without a meaning (a substructure's DOFs) by its ends\n";
 
 static int nnz(const ttb_sparsity *s) { return s ? s->colind[s->ncol] : -1; }
 
@@ -88,18 +86,25 @@ int ttb_cmd_info(int argc, char **argv) {
   ttb_error err;
   double *r = NULL;
   ttb_cli_args margs = {0};
-  int i, used, rc = EXIT_FAILURE;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
-  if (argc < 1 || argc % 2 == 0) return ttb_cli_usage("%s", INFO_USAGE);
-  for (i = 1; i < argc; i += 2)
-    if ((used = ttb_cli_arg_option(argv[i], argv[i + 1], &margs)) == TTB_EXIT_USAGE)
-      return used;
-    else if (!used && strcmp(argv[i], "--set") != 0)
-      return ttb_cli_usage("%s", INFO_USAGE);
-  if (ttb_cli_open_args(argv[0], &margs, &h) != 0) return EXIT_FAILURE;
+  ttb_setlist sets = {0};
+  const ttb_option options[] = {
+      TTB_OPTION_LIST("--set", &sets, "  --set NAME=VALUE   override a parameter (repeatable)\n"),
+      TTB_CLI_ARG_OPTION(&margs),
+  };
+  int i, rc = EXIT_FAILURE;
+  if (ttb_options_help(argc, argv, head, options, TTB_OPTIONS(options), NULL)) return 0;
+  if (argc < 1) return ttb_cli_usage("%s", INFO_USAGE);
+  if ((i = ttb_options_parse(options, TTB_OPTIONS(options), argc - 1, argv + 1, NULL, 0))) {
+    ttb_setlist_free(&sets);
+    return i;
+  }
+  if (ttb_cli_open_args(argv[0], &margs, &h) != 0) {
+    ttb_setlist_free(&sets);
+    return EXIT_FAILURE;
+  }
   if (!(in = ttb_instance_new(h.model, &err))) goto fail;
-  for (i = 1; i < argc; i += 2)
-    if (strcmp(argv[i], "--set") == 0 && ttb_instance_assign(in, argv[i + 1], &err)) goto fail;
+  for (i = 0; i < sets.n; i++)
+    if (ttb_instance_assign(in, sets.items[i], &err)) goto fail;
   if (h.model->nreport) {
     if (!(r = malloc(sizeof(double) * (size_t)h.model->nreport))) goto fail;
     if (h.model->reports(in->p, r)) free(r), r = NULL;
@@ -108,6 +113,7 @@ int ttb_cmd_info(int argc, char **argv) {
   rc = 0;
 fail:
   if (rc) fprintf(stderr, "ttb: %s\n", err.msg);
+  ttb_setlist_free(&sets);
   free(r);
   ttb_instance_free(in);
   ttb_model_close(&h);

@@ -18,36 +18,14 @@
 #define TWO_PI 6.283185307179586
 #define TARGET_POINTS 400 /* of the target curve in the figure */
 
-static const char usage[] =
+static const char head[] =
     "usage: ttb irregularity [options]\n"
     "  writes random vertical profiles of the right and left rails, x from X to X + L,\n"
     "  as FILE.csv (x [m], zeta_R [m], zeta_L [m]: what ttb run --input reads) and\n"
     "  FILE.png, their spectrum (Welch's averaged periodogram) over the target one.\n"
     "  Each is r(x) = sum_k a_k cos(W_k x - phi_k), a_k = sqrt(2 G(W_k) dW) (eq. 10; G\n"
     "  integrated over each line's share of the band), over the lines W_k = k dW in the\n"
-    "  band, phases from the seed (the same on every machine).\n"
-    "  --spectrum S       one-sided G(W) [m^2/(rad/m)], W in rad/m (docs/irregularity.md):\n"
-    "                       paper        the paper's eq. 10, G = 2 A_r (W/w_0)^-2, w_0 = 1/(2 pi)\n"
-    "                                    rad/m, A_r = 7.959e-6 (the german-low level)\n"
-    "                       german-low   high-speed lines, low interference (the default):\n"
-    "                                    G = A_v W_c^2 / ((W^2 + W_r^2)(W^2 + W_c^2)),\n"
-    "                                    A_v = 4.032e-7 m^2 rad/m, W_c = 0.8246, W_r = 0.0206\n"
-    "                       german-high  the same with A_v = 1.080e-6 m^2 rad/m\n"
-    "                       fra1..fra6   US FRA track classes, G = 0.25 A_v W_c^2 / (W^2 (W^2 +\n"
-    "                                    W_c^2)), W_c = 0.8245, A_v = 1.2107 .. 0.0339 cm^2 rad/m\n"
-    "  --amplitude A      the spectrum's A_r [m^2/(rad/m)] or A_v [m^2 rad/m] instead\n"
-    "  --band A:B         wavelengths from A to B m (default 1:120)\n"
-    "  --from X           first position [m] (default 0)\n"
-    "  --length L         [m] (default 200)\n"
-    "  --dx H             spacing [m] (default 0.05: 20 points to the shortest wavelength\n"
-    "                     keep the spline's curvature, which ttbi_rigid uses, within 1 %)\n"
-    "  --seed N           0 to 2^64 - 1 (default 1)\n"
-    "  --correlation R    of the left rail with the right, -1 to 1 (default 0: independent\n"
-    "                     rails; 1: identical)\n"
-    "  --names R[,L]      the columns (default zeta_R,zeta_L; one name: one rail; two\n"
-    "                     distinct names, not x)\n"
-    "  --out FILE.csv     (default out/irregularity.csv; FILE.png beside it)\n"
-    "  --no-plot          write no figure (an older FILE.png is removed)\n";
+    "  band, phases from the seed (the same on every machine).\n";
 
 typedef struct options {
   ttb_rails r; /* the spectrum and rails' options (ttb_rails.h, shared with ttb sweep) */
@@ -55,22 +33,54 @@ typedef struct options {
   int no_plot;
 } options;
 
-static int parse(int argc, char **argv, options *o) {
+/* A spectrum or rails option (ttb_rails_option) into the ttb_rails *r. */
+static int rails_option(void *r, const char *opt, const char *value) {
   ttb_error err;
-  int i;
-  for (i = 0; i < argc; i++) {
-    const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    if (strcmp(a, "--no-plot") == 0) {
-      o->no_plot = 1;
-      continue;
-    }
-    if (!v || strncmp(a, "--", 2) != 0)
-      return ttb_cli_usage(strncmp(a, "--", 2) == 0 ? "option %s needs a value"
-                                                    : "unexpected argument '%s'", a);
-    i++;
-    if (strcmp(a, "--out") == 0) o->out = v;
-    else if (ttb_rails_option(&o->r, a + 2, v, a, &err)) return ttb_cli_usage("%s", err.msg);
-  }
+  if (ttb_rails_option(r, opt + 2, value, opt, &err)) return ttb_cli_usage("%s", err.msg);
+  return 0;
+}
+
+/* With help: 1 when argv holds --help (the usage printed), else 0. Without:
+   argv's options into o, and 0 or the exit status (printed). */
+static int parse(int argc, char **argv, options *o, int help) {
+  const ttb_option table[] = {
+      TTB_OPTION_CALL("--spectrum", &o->r, rails_option,
+       "  --spectrum S       one-sided G(W) [m^2/(rad/m)], W in rad/m (docs/irregularity.md):\n"
+       "                       paper        the paper's eq. 10, G = 2 A_r (W/w_0)^-2, w_0 = 1/(2 pi)\n"
+       "                                    rad/m, A_r = 7.959e-6 (the german-low level)\n"
+       "                       german-low   high-speed lines, low interference (the default):\n"
+       "                                    G = A_v W_c^2 / ((W^2 + W_r^2)(W^2 + W_c^2)),\n"
+       "                                    A_v = 4.032e-7 m^2 rad/m, W_c = 0.8246, W_r = 0.0206\n"
+       "                       german-high  the same with A_v = 1.080e-6 m^2 rad/m\n"
+       "                       fra1..fra6   US FRA track classes, G = 0.25 A_v W_c^2 / (W^2 (W^2 +\n"
+       "                                    W_c^2)), W_c = 0.8245, A_v = 1.2107 .. 0.0339 cm^2 rad/m\n"),
+      TTB_OPTION_CALL("--amplitude", &o->r, rails_option,
+       "  --amplitude A      the spectrum's A_r [m^2/(rad/m)] or A_v [m^2 rad/m] instead\n"),
+      TTB_OPTION_CALL("--band", &o->r, rails_option,
+       "  --band A:B         wavelengths from A to B m (default 1:120)\n"),
+      TTB_OPTION_CALL("--from", &o->r, rails_option,
+       "  --from X           first position [m] (default 0)\n"),
+      TTB_OPTION_CALL("--length", &o->r, rails_option, "  --length L         [m] (default 200)\n"),
+      TTB_OPTION_CALL("--dx", &o->r, rails_option,
+       "  --dx H             spacing [m] (default 0.05: 20 points to the shortest wavelength\n"
+       "                     keep the spline's curvature, which ttbi_rigid uses, within 1 %)\n"),
+      TTB_OPTION_CALL("--seed", &o->r, rails_option,
+       "  --seed N           0 to 2^64 - 1 (default 1)\n"),
+      TTB_OPTION_CALL("--correlation", &o->r, rails_option,
+       "  --correlation R    of the left rail with the right, -1 to 1 (default 0: independent\n"
+       "                     rails; 1: identical)\n"),
+      TTB_OPTION_CALL("--names", &o->r, rails_option,
+       "  --names R[,L]      the columns (default zeta_R,zeta_L; one name: one rail; two\n"
+       "                     distinct names, not x)\n"),
+      TTB_OPTION_STRING("--out", &o->out,
+       "  --out FILE.csv     (default out/irregularity.csv; FILE.png beside it)\n"),
+      TTB_OPTION_FLAG("--no-plot", &o->no_plot,
+       "  --no-plot          write no figure (an older FILE.png is removed)\n"),
+  };
+  ttb_error err;
+  int i, rc;
+  if (help) return ttb_options_help(argc, argv, head, table, TTB_OPTIONS(table), NULL);
+  if ((rc = ttb_options_parse(table, TTB_OPTIONS(table), argc, argv, NULL, 0))) return rc;
   if (ttb_rails_check(&o->r, &err)) return ttb_cli_usage("%s", err.msg);
   for (i = 0; i < o->r.nrails; i++)
     if (strcmp(o->r.names[i], "x") == 0)
@@ -134,11 +144,11 @@ int ttb_cmd_irregularity(int argc, char **argv) {
   const char *names[2] = {o.r.names[0], o.r.names[1]}, *stale[] = {png, NULL};
   int rc;
   double lo, hi;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
   memset(&o, 0, sizeof o);
   ttb_rails_defaults(&o.r);
   o.out = "out/irregularity.csv";
-  if ((rc = parse(argc, argv, &o))) return rc;
+  if (parse(argc, argv, &o, 1)) return 0;
+  if ((rc = parse(argc, argv, &o, 0))) return rc;
   if (output_names(o.out, dir, csv, png, sizeof csv))
     return ttb_cli_usage("--out takes a file name ending in .csv, got '%s'", o.out);
   if (ttb_irregularity_generate(&o.r.g, &r, &err)) {

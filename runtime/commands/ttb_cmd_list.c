@@ -11,7 +11,7 @@ static const char usage[] =
 
 int ttb_cmd_list(int argc, char **argv) {
   const ttb_model *const *s;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
+  if (ttb_options_help(argc, argv, usage, NULL, 0, NULL)) return 0;
   if (argc != 0) return ttb_cli_usage("%s", "list takes no arguments");
   if (!ttb_shipped_models[0]) puts("no shipped models (ttb run FILE.lua generates one)");
   for (s = ttb_shipped_models; *s; s++)

@@ -15,45 +15,27 @@
 #include "ttb_instance.h"
 #include "ttb_modes.h"
 
-static const char usage[] =
+static const char head[] =
     "usage: ttb modes MODEL [options]\n"
     "  the lowest natural frequencies about the static equilibrium, with the coordinate\n"
     "  that carries most of each mode's kinetic energy; a mode with omega^2 < 0 (an\n"
     "  indefinite stiffness, e.g. a negative spring: the state is unstable) prints as\n"
-    "  'unstable' with its growth rate sqrt(-omega^2), and a warning follows the table\n"
-    "  --set NAME=VALUE   override a parameter (repeatable)\n"
-    TTB_CLI_ARG_USAGE
-    "  --keep P,Q,...     only the coordinates matching these shell patterns (others held)\n"
-    "  --count N          how many of the lowest modes to print (default 12)\n"
-    "  --t T              time of the linearisation (default 0)\n";
+    "  'unstable' with its growth rate sqrt(-omega^2), and a warning follows the table\n";
 
 typedef struct modes_opts {
-  const char **sets;
-  int nsets, count;
+  ttb_setlist sets;
+  int count;
   const char *keep;
   double t;
   ttb_cli_args args; /* --arg */
 } modes_opts;
 
-static int parse(int argc, char **argv, modes_opts *o) {
-  int i, used;
-  double count;
-  for (i = 1; i < argc; i += 2) {
-    const char *a = argv[i];
-    if (i + 1 >= argc) return ttb_cli_usage("option %s needs a value", a);
-    if ((used = ttb_cli_arg_option(a, argv[i + 1], &o->args)) == TTB_EXIT_USAGE) return used;
-    if (used) ;  /* an argument of the model */
-    else if (strcmp(a, "--set") == 0) o->sets[o->nsets++] = argv[i + 1];
-    else if (strcmp(a, "--keep") == 0) o->keep = argv[i + 1];
-    else if (strcmp(a, "--t") == 0) {
-      if (ttb_cli_number(a, argv[i + 1], &o->t)) return TTB_EXIT_USAGE;
-    } else if (strcmp(a, "--count") == 0) {
-      if (ttb_cli_number(a, argv[i + 1], &count) || !(count >= 1 && count <= 1e6))
-        return ttb_cli_usage("--count expects a positive number, got '%s'", argv[i + 1]);
-      o->count = (int)count;
-    } else
-      return ttb_cli_usage("unknown option %s", a);
-  }
+/* --count N into the int *count: 1 to 1e6. */
+static int count_option(void *count, const char *opt, const char *value) {
+  double n;
+  if (ttb_cli_number(opt, value, &n) || !(n >= 1 && n <= 1e6))
+    return ttb_cli_usage("--count expects a positive number, got '%s'", value);
+  *(int *)count = (int)n;
   return 0;
 }
 
@@ -127,28 +109,35 @@ done:
 
 int ttb_cmd_modes(int argc, char **argv) {
   modes_opts o = {0};
+  const ttb_option options[] = {
+      TTB_OPTION_LIST("--set", &o.sets, "  --set NAME=VALUE   override a parameter (repeatable)\n"),
+      TTB_CLI_ARG_OPTION(&o.args),
+      TTB_OPTION_STRING("--keep", &o.keep,
+       "  --keep P,Q,...     only the coordinates matching these shell patterns (others held)\n"),
+      TTB_OPTION_CALL("--count", &o.count, count_option,
+       "  --count N          how many of the lowest modes to print (default 12)\n"),
+      TTB_OPTION_NUMBER("--t", &o.t,
+       "  --t T              time of the linearisation (default 0)\n"),
+  };
   ttb_model_handle h;
   ttb_instance *in = NULL;
   ttb_error err;
   int i, rc;
-  if (ttb_cli_help(argc, argv, usage)) return 0;
+  if (ttb_options_help(argc, argv, head, options, TTB_OPTIONS(options), NULL)) return 0;
   if (argc < 1) return ttb_cli_usage("%s", "usage: ttb modes MODEL [options]");
-  if (!(o.sets = malloc(sizeof(char *) * (size_t)(argc + 1)))) return EXIT_FAILURE;
   o.count = 12;
-  if ((rc = parse(argc, argv, &o)) != 0) {
-    free(o.sets);
+  rc = ttb_options_parse(options, TTB_OPTIONS(options), argc - 1, argv + 1, NULL, 0);
+  if (rc == 0 && ttb_cli_open_args(argv[0], &o.args, &h) != 0) rc = EXIT_FAILURE;
+  if (rc) {
+    ttb_setlist_free(&o.sets);
     return rc;
   }
-  if (ttb_cli_open_args(argv[0], &o.args, &h) != 0) {
-    free(o.sets);
-    return EXIT_FAILURE;
-  }
   rc = !(in = ttb_instance_new(h.model, &err));
-  for (i = 0; !rc && i < o.nsets; i++) rc = ttb_instance_assign(in, o.sets[i], &err);
+  for (i = 0; !rc && i < o.sets.n; i++) rc = ttb_instance_assign(in, o.sets.items[i], &err);
   if (!rc) rc = report(in, &o, &err);
   if (rc) fprintf(stderr, "ttb: %s\n", err.msg);
   ttb_instance_free(in);
-  free(o.sets);
+  ttb_setlist_free(&o.sets);
   ttb_model_close(&h);
   return rc ? EXIT_FAILURE : 0;
 }
