@@ -1,8 +1,13 @@
 # The ttb program end to end (runtime/commands): each command with the real
 # generator and the shipped models, its options and the files it reads, a
-# message for each mistake. (runtime_cli, in tests/lib, runs ttb over a fake
-# ttbgen; the hostile command lines are cases of tests/hostile.)
+# message for each mistake. (The hostile command lines are cases of
+# tests/hostile.)
 set(expect_failure ${CMAKE_SOURCE_DIR}/tests/expect_failure.sh)
+
+# The exit codes of every command (0 ok, 2 bad usage, 1 failure) and a run of
+# a model file through the fake generator (tests/fake_ttbgen.sh.in).
+add_test(NAME runtime_cli COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh"
+  $<TARGET_FILE:ttb> "${FAKE_TTBGEN}" "${CMAKE_CURRENT_BINARY_DIR}/tmp_cli")
 
 # ---- ttb run: a user's model file, structural arguments, bad overrides ----
 set(ttb_cache ${CMAKE_CURRENT_BINARY_DIR}/cli_cache)

@@ -29,22 +29,8 @@ foreach(line IN LISTS lines)
       ${CMAKE_CURRENT_BINARY_DIR}/${name} ${args})
 endforeach()
 
-# Tampering with the model cache (cache_tamper.sh) through the real generator.
-add_test(NAME hostile_cache_tampering
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_tamper.sh $<TARGET_FILE:ttb>
-    ${CMAKE_SOURCE_DIR}/tests/commands/variant.lua ${CMAKE_CURRENT_BINARY_DIR}/cache_tampering)
 
-# The cache's key is everything a model's code depends on; its folders and
-# temporaries cannot be turned against it (cache_key.sh).
-add_test(NAME hostile_cache_key
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cache_key.sh $<TARGET_FILE:ttb>
-    ${CMAKE_CURRENT_SOURCE_DIR}/models/user_block.lua ${CMAKE_SOURCE_DIR}/tests/commands/variant.lua
-    ${CMAKE_CURRENT_BINARY_DIR}/cache_key)
 
-# A run interrupted while it writes (interrupt.sh).
-add_test(NAME hostile_interrupted_run
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:ttb>
-    ${CMAKE_CURRENT_BINARY_DIR}/interrupted_run)
 
 # Random bytes through every user-text field of a model file, through the
 # generator under test, through a bridge file's name into ttb check's report

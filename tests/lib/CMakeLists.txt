@@ -1,11 +1,12 @@
 # Runtime tests: one executable per area (ctest -R runtime).
 
+# The hand-written models with known answers (test_models.h) the tests of
+# runtime/lib, runtime/app, runtime/plot and runtime/sweep run, each a
+# ttb_runtime_test (tests/CMakeLists.txt).
 add_library(ttb_test_models STATIC test_models.c test_instance.c)
 set_target_properties(ttb_test_models PROPERTIES C_EXTENSIONS OFF)
 target_link_libraries(ttb_test_models PUBLIC ttb_app ttb_plot ttb_sweep)
-target_include_directories(ttb_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-
-set(TTB_INCLUDE_DIR "${CMAKE_SOURCE_DIR}/include/ttb")
+target_include_directories(ttb_test_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${CMAKE_CURRENT_SOURCE_DIR})
 
 # libttb's numerics alone, one program each linked to libttb only: random
 # track profiles (ttb_irregularity: spectra, seeds, the realised spectrum and
@@ -31,25 +32,9 @@ target_link_libraries(test_klu PRIVATE libttb)
 target_include_directories(test_klu PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/runtime/lib/linalg)
 add_test(NAME runtime_klu COMMAND test_klu)
 
-# Stands in for ttbgen in the registry and command-line tests.
-configure_file(fake_ttbgen.sh.in "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh" @ONLY)
-file(COPY "${CMAKE_CURRENT_BINARY_DIR}/staging/fake_ttbgen.sh"
-  DESTINATION "${CMAKE_CURRENT_BINARY_DIR}"
-  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
-  WORLD_READ WORLD_EXECUTE)
-set(FAKE_TTBGEN "${CMAKE_CURRENT_BINARY_DIR}/fake_ttbgen.sh")
-
-foreach(area integrate newmark static params csv summary plot figure registry run simulate decimate sweep fileset)
-  add_executable(test_runtime_${area} test_${area}.c)
-  set_target_properties(test_runtime_${area} PROPERTIES C_EXTENSIONS OFF)
-  target_link_libraries(test_runtime_${area} PRIVATE ttb_test_models)
-  target_compile_definitions(test_runtime_${area} PRIVATE
-    "FAKE_TTBGEN=\"${FAKE_TTBGEN}\"" "TEST_TMP=\"${CMAKE_CURRENT_BINARY_DIR}/tmp_${area}\"")
-  add_test(NAME runtime_${area} COMMAND test_runtime_${area})
+foreach(area integrate newmark static params csv summary simulate decimate fileset)
+  ttb_runtime_test(${area})
 endforeach()
-
-add_test(NAME runtime_cli COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh"
-  $<TARGET_FILE:ttb> "${FAKE_TTBGEN}" "${CMAKE_CURRENT_BINARY_DIR}/tmp_cli")
 
 # Finite-element substructures against closed forms and dense algebra.
 add_executable(test_runtime_substructure test_substructure.c)

@@ -75,3 +75,7 @@ bad_sweep(unwritable "cannot create directory .*a_file/out: Not a directory"
   moving_force --vary v=10,20 --out ${CMAKE_CURRENT_BINARY_DIR}/a_file/out)
 bad_sweep(no_vary "nothing to sweep: give --vary" moving_force --out ${out})
 bad_sweep(threads "--threads 0: a whole number from 1 to 256" moving_force --vary v=1,2 --threads 0)
+
+# The sweep engine's units over the hand-written models of tests/lib
+# (ttb_sweep_run.h: threads, the resumable file, statistics).
+ttb_runtime_test(sweep)
