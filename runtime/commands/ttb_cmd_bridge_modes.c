@@ -80,40 +80,50 @@ static int support(const char *s, size_t len, ttb_support *u) {
   return 0;
 }
 
-static int supports(const char *s, options *o) {
-  o->nsupport = 0;
+/* --supports S,... into the options *o. */
+static int supports_option(void *o, const char *opt, const char *value) {
+  options *b = o;
+  const char *s = value;
+  (void)opt;
+  b->nsupport = 0;
   for (;;) {
     size_t len = strcspn(s, ",");
-    if (o->nsupport > MAX_SPANS || support(s, len, &o->support[o->nsupport])) return -1;
-    o->nsupport++;
+    if (b->nsupport > MAX_SPANS || support(s, len, &b->support[b->nsupport]))
+      return ttb_cli_usage("--supports takes pinned, fixed, free or elastic:KV[:KR] for each "
+                           "support, got '%s'", value);
+    b->nsupport++;
     if (!s[len]) return 0;
     s += len + 1;
   }
 }
 
-/* The comma-separated names of s into o->lines; -1 for one that is not an
-   identifier, or is given twice (two columns of one name). */
-static int lines(const char *s, options *o) {
+/* --lines R,L: the comma-separated names into o->lines, refused when one is
+   not an identifier or is given twice (two columns of one name). */
+static int lines_option(void *o, const char *opt, const char *value) {
+  options *b = o;
   char *p;
   int k;
-  snprintf(o->lines_text, sizeof o->lines_text, "%s", s);
-  snprintf(o->lines_shown, sizeof o->lines_shown, "%s", s);
-  o->nlines = 0;
-  for (p = o->lines_text; o->nlines < MAX_LINES;) {
+  (void)opt;
+  snprintf(b->lines_text, sizeof b->lines_text, "%s", value);
+  snprintf(b->lines_shown, sizeof b->lines_shown, "%s", value);
+  b->nlines = 0;
+  for (p = b->lines_text; b->nlines < MAX_LINES;) {
     size_t len = strcspn(p, ","), i;
-    if (len == 0) return -1;
+    if (len == 0) goto bad;
     for (i = 0; i < len; i++)
       if (!(p[i] == '_' || (p[i] >= 'a' && p[i] <= 'z') || (p[i] >= 'A' && p[i] <= 'Z') ||
             (i > 0 && p[i] >= '0' && p[i] <= '9')))
-        return -1;
-    for (k = 0; k < o->nlines; k++)
-      if (strlen(o->lines[k]) == len && strncmp(o->lines[k], p, len) == 0) return -1;
-    o->lines[o->nlines++] = p;
+        goto bad;
+    for (k = 0; k < b->nlines; k++)
+      if (strlen(b->lines[k]) == len && strncmp(b->lines[k], p, len) == 0) goto bad;
+    b->lines[b->nlines++] = p;
     if (!p[len]) return 0;
     p[len] = '\0';
     p += len + 1;
   }
-  return -1;
+bad:
+  return ttb_cli_usage("--lines takes up to 16 distinct names (letters, digits, _), got '%s'",
+                       value);
 }
 
 static int spans_option(void *o, const char *opt, const char *value) {
@@ -121,14 +131,6 @@ static int spans_option(void *o, const char *opt, const char *value) {
   (void)opt;
   if ((b->nspan = numbers(value, b->span, MAX_SPANS)) < 0)
     return ttb_cli_usage("--spans takes up to 100 lengths L1,L2,... [m], got '%s'", value);
-  return 0;
-}
-
-static int supports_option(void *o, const char *opt, const char *value) {
-  (void)opt;
-  if (supports(value, o))
-    return ttb_cli_usage("--supports takes pinned, fixed, free or elastic:KV[:KR] for each "
-                         "support, got '%s'", value);
   return 0;
 }
 
@@ -149,14 +151,6 @@ static int rayleigh_option(void *o, const char *opt, const char *value) {
   if (numbers(text, z, 3) != 3 || !(z[1] > 0 && z[2] > z[1] && z[2] <= 1e5))
     return ttb_cli_usage("--rayleigh takes ZETA:F1:F2, 0 < F1 < F2 <= 1e5 [Hz], got '%s'", value);
   b->zeta = z[0], b->f1 = z[1], b->f2 = z[2], b->rayleigh = 1;
-  return 0;
-}
-
-static int lines_option(void *o, const char *opt, const char *value) {
-  (void)opt;
-  if (lines(value, o))
-    return ttb_cli_usage("--lines takes up to 16 distinct names (letters, digits, _), got "
-                         "'%s'", value);
   return 0;
 }
 
@@ -265,7 +259,7 @@ int ttb_cmd_bridge_modes(int argc, char **argv) {
   int rc, s, j;
   memset(&o, 0, sizeof o);
   o.modes = 8, o.elements = 50, o.zeta = 0.02, o.out = "out";
-  lines("R,L", &o);
+  lines_option(&o, "--lines", "R,L");
   if (parse(argc, argv, &o, 1)) return 0;
   if ((rc = parse(argc, argv, &o, 0))) return rc;
   b.nspan = o.nspan, b.span = o.span, b.support = o.support, b.EI = o.EI, b.mu = o.mu;

@@ -1,7 +1,6 @@
 /* ttb_cmd_check.c: `ttb check BRIDGE.lua [options]`, the EN 1991-2 dynamic check of a
    bridge against the HSLM-A trains (ttb_check.h, ttb_check_report.h). */
 #define _POSIX_C_SOURCE 200809L
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

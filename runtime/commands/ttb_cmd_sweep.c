@@ -2,7 +2,6 @@
    (ttb_sweep.h, ttb_sweep_run.h) from the command line, alone or under mpirun. */
 #define _POSIX_C_SOURCE 200809L
 #include <fcntl.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
