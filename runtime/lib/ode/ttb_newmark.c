@@ -76,7 +76,12 @@
  * rounding, 4 eps |a_i| (an increment below it cannot move a). The rhs's
  * rounding sets a floor too: a stiff spring's force k q rounds to
  * k eps |q|, and v_{n+1} to gamma h k eps |q|, which tolerances below it
- * cannot meet. The state and F(t_{n+1}, x_{n+1}) the driver gets are those
+ * cannot meet. On the low-rank way, whose Newton is exact and converges
+ * quadratically (rho ~ 1e-5 on fe_coach), the iterate a_k + da_k is accepted
+ * instead as soon as its own estimated error rho |da_k| / (1 - rho) is
+ * below 0.1 (k >= 1, rho <= 0.3), and its rhs evaluated: the solve that
+ * would only show da_{k+1} small is saved (a third of a step's solves).
+ * The state and F(t_{n+1}, x_{n+1}) the driver gets are those
  * of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9, or 10
  * iterations) is TTB_ENOCONV, whose message names these causes.
  *
@@ -577,6 +582,12 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     norm = increment_norm(m);
     if (iter > 0) rho = norm / old;
     if (norm <= NEWTON_TOL * (1.0 - fmin(rho, RHO_DIVERGE))) break;
+    if (m->lr && iter > 0 && rho <= RHO_SLOW && rho * norm <= NEWTON_TOL * (1.0 - rho)) {
+      plain(m); /* exact Newton: a + da, its error estimated as rho |da| / (1 - rho) */
+      predict(m, h, x, xnew);
+      if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+      break;
+    }
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
       if (fresh) return nm_fail_newton(m, e, t, h, iter, rho);
       if (m->age > 0) m->age_limit = m->age, m->early = 0;
