@@ -271,17 +271,32 @@ class Emitter {
     subs_ = !m.subs.empty();
     for (size_t i = 0; i < m.params.size(); ++i)
       if (m.params[i].fit) fit_.push_back(int(i));
-    if (subs_ && !fit_.empty())
-      throw Error(m.params[fit_[0]].where + ": parameter '" + m.params[fit_[0]].name +
-                  "' is marked fit = true, but the model holds a substructure ('" + m.subs[0].name +
-                  "'), whose sensitivities are not derived yet: a model with a substructure "
-                  "cannot be fitted");
+    for (int i : fit_) refuse_through_substructure(m.params[i]);
     plan_mass();
   }
 
   EmittedModel run(const std::string &hash);
 
  private:
+  // A fitted parameter's sensitivity is the core's: one that enters a
+  // substructure's assembly (a property) or where its field is read (a
+  // point's position) is refused, naming the parameter and the substructure.
+  void refuse_through_substructure(const Param &par) const {
+    for (const Substructure &sb : m_.subs)
+      for (int j = 0; j < kSubProps; ++j)
+        if (sb.props[j].has(par.sym))
+          throw Error(par.where + ": parameter '" + par.name + "' is marked fit = true, but it "
+                      "enters the assembly of substructure '" + sb.name + "' (its property " +
+                      sub_prop_name(j) + "), whose sensitivity is not derived: fit parameters "
+                      "of the vehicle and the couplings only (docs/fit.md)");
+    for (const FieldPoint &pt : m_.points)
+      if (pt.x.has(par.sym))
+        throw Error(par.where + ": parameter '" + par.name + "' is marked fit = true, but it "
+                    "moves where the model reads substructure '" + m_.subs[pt.sub].name +
+                    "' (a field point's position), whose sensitivity is not derived: fit "
+                    "parameters of the vehicle and the couplings only (docs/fit.md)");
+  }
+
   // ---- the mass matrix ----
   void plan_mass();
   std::string mass_helpers();
@@ -770,6 +785,7 @@ void Emitter::fn_jac_x() {
 void Emitter::fn_jac_p() {
   auto G = columns_of(nodes_of(eq_.R), fit_vars());
   FunctionWriter w = writer("f");
+  if (subs_) dense_jacobian(w, "jlp", std::vector<ex>(eq_.lam.begin(), eq_.lam.end()), fit_vars());
   accelerations_call(w);
   int nfit = int(fit_.size()), nx = 2 * nq_;
   w.text("  double b[" + str(nq_) + "];\n  int i;\n  memset(jac, 0, sizeof(double) * " +
@@ -782,6 +798,18 @@ void Emitter::fn_jac_p() {
     w.text("  " + name_ + "_solve(w, ctx, b);\n  for (i = 0; i < " + str(nq_) +
            "; ++i) jac[" + str(nq_ + c * nx) + " + i] = -b[i];\n");
     ops += solve_cost();
+  }
+  if (subs_) {
+    w.text("  memcpy(dlam, jlp, sizeof jlp);\n  return 0;\n", ops);
+    define("core_jac_p",
+           "jac = d[q', q'']/dp_fit at fixed field points z[" + str(nz_) + "] (x[" +
+               str(2 * nq_) + "] on), dense " + str(nx) + " x " + str(nfit) +
+               " column-major, p_fit = " + fit_list() + ": column k is [0; -M^-1 dR/dp_k]; dlam = "
+               "dlam/dp_fit, dense " + str(nz_) + " x " + str(nfit) + ". " + inputs() + " " +
+               failure(),
+           "double t, const double *x, const double *p, const double *w, double *jac, double *dlam",
+           w, true);
+    return;
   }
   w.text("  return 0;\n", ops);
   define("jac_p",
@@ -838,7 +866,7 @@ std::vector<int> Emitter::accel_vars() {
 void Emitter::fn_outputs_jac() {
   std::vector<ex> y;
   for (const Output &o : m_.outputs) y.push_back(o.value);
-  size_t ny = y.size(), nx = 2 * nq_;
+  size_t ny = y.size(), nx = 2 * nq_ + nz_;  // substructures: the field points after x
   FunctionWriter w = writer("xdot", nq_);
   dense_jacobian(w, "jx", y, state_vars());
   dense_jacobian(w, "ja", y, accel_vars());
@@ -849,15 +877,16 @@ void Emitter::fn_outputs_jac() {
   w.text(copy("Jx", "jx", ny * nx) + copy("Ja", "ja", ny * nq_) +
          (fit_.empty() ? "" : copy("Jp", "jp", ny * fit_.size())) + "  return 0;\n");
   std::string rows = str(ny) + " x ";
-  define("outputs_jac",
+  define(core("outputs_jac"),
          "the outputs' sensitivities at (t, x), dense column-major, each NULL when not "
-         "wanted: Jx = dy/dx (" + rows + str(nx) + "), Ja = dy/dq'' (" + rows + str(nq_) +
+         "wanted: Jx = dy/dx (" + rows + str(nx) + (subs_ ? ", the field points after the state" : "") +
+             "), Ja = dy/dq'' (" + rows + str(nq_) +
              "), " + (fit_.empty() ? "Jp untouched (no fitted parameters)"
                                    : "Jp = dy/dp_fit (" + rows + str(fit_.size()) + ")") +
              "; xdot as for outputs. " + inputs() + " Returns 0.",
          "double t, const double *x, const double *xdot, const double *p, const double *w, "
          "double *Jx, double *Ja, double *Jp",
-         w);
+         w, subs_);
 }
 
 // G = dg/dp_fit (nq x nfit) of the static residual, for the sensitivity of the
@@ -865,7 +894,20 @@ void Emitter::fn_outputs_jac() {
 void Emitter::fn_static_jac_p() {
   FunctionWriter w = writer("", 0, "q");
   dense_jacobian(w, "gp", eq_.g, fit_vars());
-  w.text("  memcpy(G, gp, sizeof(double) * " + str(nq_ * fit_.size()) + ");\n  return 0;\n");
+  w.text("  memcpy(G, gp, sizeof(double) * " + str(nq_ * fit_.size()) + ");\n");
+  if (subs_) {
+    dense_jacobian(w, "jlsp", std::vector<ex>(eq_.lamS.begin(), eq_.lamS.end()), fit_vars());
+    w.text("  memcpy(dlam, jlsp, sizeof jlsp);\n  return 0;\n");
+    define("core_static_jac_p",
+           "G = dg/dp_fit of the core's static residual at q = [q, 0, z] as for core_static, dense " +
+               str(nq_) + " x " + str(fit_.size()) + " column-major, p_fit = " + fit_list() +
+               ", and dlam = dlam/dp_fit of the forces at rest, dense " + str(nz_) + " x " +
+               str(fit_.size()) + ". Returns 0.",
+           "double t, const double *q, const double *p, const double *w, double *G, double *dlam",
+           w, true);
+    return;
+  }
+  w.text("  return 0;\n");
   define("static_jac_p",
          "G = dg/dp_fit of the static residual at q[" + str(nq_) + "], dense " + str(nq_) +
              " x " + str(fit_.size()) + " column-major, p_fit = " + fit_list() +
@@ -1317,6 +1359,11 @@ std::string Emitter::subsys_glue() {
   c += "    .lam_jac = &" + n + "_core_lam_jac, .lam_stiff = &" + n + "_core_lam_stiff,\n";
   for (const char *f : {"precompute", "props", "positions", "rhs", "jac_x", "outputs", "mass", "static"})
     c += std::string("    .core_") + f + " = " + n + "_core_" + f + ",\n";
+  if (!fit_.empty()) {
+    c += "    .nfit = " + str(fit_.size()) + ", .ny = " + str(m_.outputs.size()) + ",\n";
+    for (const char *f : {"jac_p", "outputs_jac", "static_jac_p"})
+      c += std::string("    .core_") + f + " = " + n + "_core_" + f + ",\n";
+  }
   c += "    .coord_names = " + n + "_coord_names, .coord_units = " + n + "_coord_units, "
        ".coord_descr = " + n + "_coord_descr,\n";
   c += "    .jac = &" + n + "_jac_sparsity, .stiff = &" + n + "_stiff_sparsity};\n\n";
@@ -1344,7 +1391,18 @@ std::string Emitter::subsys_glue() {
        "t, q, p, w, g, K"}};
   c += comment("The descriptor's functions: the whole model, vehicle and substructures, "
                "composed by ttb_subsys.h from the core above and the sparse kernels.");
-  for (const Glue &g : glue) {
+  const Glue fit_glue[] = {
+      {"jac_p", "double t, const double *x, const double *p, const double *w, double *jac",
+       "t, x, p, w, jac"},
+      {"outputs_jac",
+       "double t, const double *x, const double *xdot, const double *p, const double *w, "
+       "double *Jx, double *Ja, double *Jp",
+       "t, x, xdot, p, w, Jx, Ja, Jp"},
+      {"static_jac_p", "double t, const double *q, const double *p, const double *w, double *G",
+       "t, q, p, w, G"}};
+  std::vector<Glue> all(std::begin(glue), std::end(glue));
+  if (!fit_.empty()) all.insert(all.end(), std::begin(fit_glue), std::end(fit_glue));
+  for (const Glue &g : all) {
     std::string proto = prototype("int " + n + "_" + g.fn, g.params);
     prototypes_[g.fn] = proto;
     c += proto + " {\n  return ttb_subsys_" + g.fn + "(&" + n + "_subsys, " + g.args + ");\n}\n";
@@ -1361,7 +1419,7 @@ EmittedModel Emitter::run(const std::string &hash) {
   fn_outputs();
   fn_mass();
   fn_static();
-  if (!subs_) fn_outputs_jac();
+  if (!subs_ || !fit_.empty()) fn_outputs_jac();
   if (!fit_.empty()) fn_static_jac_p();
   if (subs_) {
     fn_positions();

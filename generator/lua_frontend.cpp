@@ -810,16 +810,14 @@ int l_substructure(lua_State *L) {
   if (!lua_istable(L, pr)) fail(L, what + ": props must be a table of its properties");
   check_keys(L, pr, {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s", "k_b", "c_b", "m_b", "k_f",
                      "c_f", "k_w", "c_w", "deck", "I_s"}, what + " props");
-  const char *const own[] = {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s",
-                             "k_b", "c_b", "m_b", "k_f", "c_f", "k_w", "c_w"};
-  static_assert(offsetof(ttb_sub_props, deck) == 15 * sizeof(double), "ttb_sub_props layout");
-  static_assert(sizeof(ttb_sub_deck_props) == 6 * sizeof(double), "ttb_sub_deck_props layout");
+  static_assert(offsetof(ttb_sub_props, deck) == kSubOwnProps * sizeof(double), "ttb_sub_props layout");
+  static_assert(sizeof(ttb_sub_deck_props) == kSubDeckProps * sizeof(double), "ttb_sub_deck_props layout");
   static_assert(offsetof(ttb_sub_props, I_s) ==
                     offsetof(ttb_sub_props, deck) + TTB_SUB_MAX_BRIDGES * sizeof(ttb_sub_deck_props),
                 "ttb_sub_props layout: I_s after the decks");
   static_assert(sizeof(ttb_sub_props) == (15 + 6 * TTB_SUB_MAX_BRIDGES + 1) * sizeof(double),
                 "ttb_sub_props layout: doubles only");
-  for (const char *k : own) sub.props.push_back(property(L, pr, k, what));
+  for (int j = 0; j < kSubOwnProps; ++j) sub.props.push_back(property(L, pr, sub_own_props()[j], what));
   lua_getfield(L, pr, "deck");
   int dp = lua_gettop(L);
   int ndp = lua_istable(L, dp) ? int(luaL_len(L, dp)) : 0;
@@ -837,10 +835,10 @@ int l_substructure(lua_State *L) {
       std::string dw = what + " props.deck[" + std::to_string(j) + "]";
       if (!lua_istable(L, d)) fail(L, dw + " must be a table");
       check_keys(L, d, {"EI", "mu", "a", "b", "k_d", "c_d"}, dw);
-      for (const char *k : {"EI", "mu", "a", "b", "k_d", "c_d"}) sub.props.push_back(property(L, d, k, dw));
+      for (int k = 0; k < kSubDeckProps; ++k) sub.props.push_back(property(L, d, sub_deck_props()[k], dw));
       lua_pop(L, 1);
     } else {
-      for (int k = 0; k < 6; ++k) sub.props.push_back(0);
+      for (int k = 0; k < kSubDeckProps; ++k) sub.props.push_back(0);
     }
   }
   lua_pop(L, 1);

@@ -65,6 +65,26 @@ struct Substructure {
   SourcePlace where;
 };
 constexpr int kSubProps = int(sizeof(ttb_sub_props) / sizeof(double));
+// The names of ttb_sub_props' doubles as the model language's props table
+// spells them: its own (kSubOwnProps, in order), then each deck's
+// (kSubDeckProps), then I_s.
+constexpr int kSubOwnProps = 15, kSubDeckProps = 6;
+inline const char *const *sub_own_props() {
+  static const char *const own[kSubOwnProps] = {"g", "EI", "mu", "a", "b", "k_p", "c_p", "m_s",
+                                                "k_b", "c_b", "m_b", "k_f", "c_f", "k_w", "c_w"};
+  return own;
+}
+inline const char *const *sub_deck_props() {
+  static const char *const deck[kSubDeckProps] = {"EI", "mu", "a", "b", "k_d", "c_d"};
+  return deck;
+}
+// Property j of ttb_sub_props by name: "EI", "deck[2].k_d", "I_s".
+inline std::string sub_prop_name(int j) {
+  if (j < kSubOwnProps) return sub_own_props()[j];
+  int d = (j - kSubOwnProps) / kSubDeckProps, k = (j - kSubOwnProps) % kSubDeckProps;
+  if (d >= TTB_SUB_MAX_BRIDGES) return "I_s";
+  return "deck[" + std::to_string(d + 1) + "]." + sub_deck_props()[k];
+}
 
 // The field of substructure `sub` on its line `line` at the position x(t) (a
 // function of time and parameters): its order-th derivative in x, of the

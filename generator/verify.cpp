@@ -495,7 +495,9 @@ class SubsChecker {
       check_point(t, x, rng);
     }
     return "verified rhs, outputs and static residual of the core against GiNaC with the "
-           "substructures' kernels; jac_x and stiffness against finite differences at " +
+           "substructures' kernels; jac_x" +
+           std::string(d_->nfit ? ", jac_p, static_jac_p, outputs_jac" : "") +
+           " and stiffness against finite differences at " +
            std::to_string(points) + " random points";
   }
 
@@ -575,13 +577,20 @@ class SubsChecker {
                     int j, std::vector<double> z,
                     const std::function<std::vector<double>(const std::vector<double> &)> &f,
                     double t) const {
+    std::vector<double> col(sp->nrow, 0.0);
+    for (int k = sp->colind[j]; k < sp->colind[j + 1]; ++k) col[sp->row[k]] = vals[k];
+    check_dense(what, col, j, z, f, t);
+  }
+  // An emitted column col of df/dz_j against central differences of f at z.
+  void check_dense(const std::string &what, const std::vector<double> &col, int j,
+                   std::vector<double> z,
+                   const std::function<std::vector<double>(const std::vector<double> &)> &f,
+                   double t) const {
     double z0 = z[j], h = 1e-6 * std::max(1e-3, std::fabs(z0));
     z[j] = z0 + h;
     std::vector<double> a = f(z);
     z[j] = z0 - h;
     std::vector<double> b = f(z);
-    std::vector<double> col(a.size(), 0.0);
-    for (int k = sp->colind[j]; k < sp->colind[j + 1]; ++k) col[sp->row[k]] = vals[k];
     double big = 0, cmax = 0;
     for (size_t i = 0; i < a.size(); ++i) {
       big = std::max({big, std::fabs(a[i]), std::fabs(b[i])});
@@ -647,6 +656,59 @@ class SubsChecker {
       check_column("jac_x", d_->jac_x_sparsity, jac, c, x, f, t);
       check_column("jac_x", d_->jac_x_sparsity, jac, nq_ + c, x, f, t);
       check_column("stiffness", d_->stiff_sparsity, K, c, q, g, t);
+    }
+    if (d_->nfit > 0) check_fit(t, x, want, cols);
+  }
+
+  // The fitted parameters' functions (ttb_subsys_sens.c): jac_p and
+  // static_jac_p against central differences of the composed rhs and static
+  // residual with w recomputed, outputs_jac over the same columns as jac_x
+  // and over the parameters.
+  void check_fit(double t, const std::vector<double> &x, const std::vector<double> &xd,
+                 const std::set<int> &cols) {
+    int nf = d_->nfit, ny = d_->ny;
+    std::vector<double> pf(nf), jp(nx_ * nf), G(nq_ * nf), Jx(ny * nx_), Ja(ny * nq_),
+        Jp(std::max(1, ny * nf)), q(x.begin(), x.begin() + nq_);
+    for (int k = 0; k < nf; ++k) pf[k] = p_[d_->fit_params[k]];
+    d_->jac_p(t, x.data(), p_.data(), w_, jp.data());
+    d_->static_jac_p(t, q.data(), p_.data(), w_, G.data());
+    d_->outputs_jac(t, x.data(), xd.data(), p_.data(), w_, Jx.data(), Ja.data(), Jp.data());
+    auto outputs = [&](const std::vector<double> &xx, const std::vector<double> &xdd) {
+      std::vector<double> y(std::max(1, ny));
+      d_->outputs(t, xx.data(), xdd.data(), p_.data(), w_, y.data());
+      y.resize(ny);
+      return y;
+    };
+    // f at the fitted parameters z, w recomputed (and restored after)
+    auto at_params = [&](const std::function<std::vector<double>()> &f) {
+      return [&, f](const std::vector<double> &z) {
+        for (int k = 0; k < nf; ++k) p_[d_->fit_params[k]] = z[k];
+        ttb_error err{};
+        ttb_instance_set_params(in_, p_.data());
+        if (ttb_instance_update(in_, &err)) throw Error(std::string("verification: ") + err.msg);
+        std::vector<double> r = f();
+        for (int k = 0; k < nf; ++k) p_[d_->fit_params[k]] = pf[k];
+        ttb_instance_set_params(in_, p_.data());
+        ttb_instance_update(in_, &err);
+        return r;
+      };
+    };
+    auto slice = [](const std::vector<double> &a, size_t n, int c) {
+      return std::vector<double>(a.begin() + n * c, a.begin() + n * (c + 1));
+    };
+    for (int k = 0; k < nf; ++k) {
+      check_dense("jac_p", slice(jp, nx_, k), k, pf, at_params([&] { return rhs(t, x); }), t);
+      check_dense("static_jac_p", slice(G, nq_, k), k, pf, at_params([&] { return residual(t, q); }), t);
+      if (ny) check_dense("outputs_jac dy/dp", slice(Jp, ny, k), k, pf,
+                          at_params([&] { return outputs(x, xd); }), t);
+    }
+    if (!ny) return;
+    for (int c : cols) {
+      for (int j : {c, nq_ + c})
+        check_dense("outputs_jac dy/dx", slice(Jx, ny, j), j, x,
+                    [&](const std::vector<double> &z) { return outputs(z, xd); }, t);
+      check_dense("outputs_jac dy/dq''", slice(Ja, ny, c), nq_ + c, xd,
+                  [&](const std::vector<double> &z) { return outputs(x, z); }, t);
     }
   }
 

@@ -41,6 +41,15 @@ void ttb_static_defaults(ttb_static_opts *o);
 int ttb_static_solve(const ttb_model *m, const double *p, const double *w, double t, double *q,
                      const ttb_static_opts *o, int *iterations, ttb_error *err);
 
+/*
+ * B := K(q)^-1 B for the nb columns of B (nq x nb, column-major), K = dg/dq
+ * at q factorised as ttb_static_solve does (dense below sparse_min
+ * coordinates, else KLU): the sensitivity of an equilibrium, dq/dp = -K^-1
+ * dg/dp. TTB_ESINGULAR names the coordinate without a usable pivot.
+ */
+int ttb_static_solve_columns(const ttb_model *m, const double *p, const double *w, double t,
+                             const double *q, int nb, double *B, ttb_error *err);
+
 /* x0 = [q, q' = 0] with q the static equilibrium at t0 (Newton from q = 0). */
 int ttb_initial_state(const ttb_model *m, const double *p, const double *w, double t0,
                       double *x0, ttb_error *err);

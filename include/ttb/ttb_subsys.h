@@ -63,6 +63,16 @@ typedef struct ttb_subsys {
   int (*core_mass)(double t, const double *q, const double *p, const double *w, double *M);
   int (*core_static)(double t, const double *q, const double *p, const double *w, double *g,
                      double *K, double *lam, double *dlam);
+  /* a model with fitted parameters (ttb_subsys_sens.c; else nfit 0, NULL): the
+     core's derivatives by them at fixed field points, and the point forces';
+     ny the outputs */
+  int nfit, ny;
+  int (*core_jac_p)(double t, const double *x, const double *p, const double *w, double *jac,
+                    double *dlam);
+  int (*core_outputs_jac)(double t, const double *x, const double *xdot, const double *p,
+                          const double *w, double *Jx, double *Ja, double *Jp);
+  int (*core_static_jac_p)(double t, const double *q, const double *p, const double *w,
+                           double *G, double *dlam);
   /* filled by ttb_subsys_init (arrays of nq, the whole model's patterns) */
   const char **coord_names, **coord_units, **coord_descr;
   ttb_sparsity *jac, *stiff;
@@ -90,6 +100,31 @@ int ttb_subsys_mass(const ttb_subsys *s, double t, const double *q, const double
                     const double *w, double *M);
 int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, const double *p,
                                const double *w, double *g, double *K);
+
+/* The sensitivities by the fitted parameters (ttb_subsys_sens.c), for a
+   model whose fitted parameters enter neither a substructure's properties
+   nor a field point's position (the generator refuses those): K, C, M, f_g
+   and the shape functions at the points do not depend on them, so
+     dF/dp = [0; dq_g''/dp; 0; Minv sum_k N_k dlam_k/dp],
+     dg/dp = [dg_g/dp; -sum_k N_k dlamS_k/dp],
+   and an output's dy/dz_k spreads over the DOFs under point k (of u, u' or
+   u'' by its time order) by N_k. Dense as ttb_model.h lays them out. */
+int ttb_subsys_jac_p(const ttb_subsys *s, double t, const double *x, const double *p,
+                     const double *w, double *jac);
+int ttb_subsys_outputs_jac(const ttb_subsys *s, double t, const double *x, const double *xdot,
+                           const double *p, const double *w, double *Jx, double *Ja, double *Jp);
+int ttb_subsys_static_jac_p(const ttb_subsys *s, double t, const double *q, const double *p,
+                            const double *w, double *G);
+
+/* Accessors for ttb_subsys_sens.c: xc = [q_g, q_g', z] and the points'
+   positions pos from the whole x (xdot for the accelerations' points, may be
+   NULL: those are then 0); substructure k, its first index in q and its
+   Minv in w. */
+int ttb_subsys_core_state(const ttb_subsys *s, double t, const double *x, const double *xdot,
+                          const double *p, const double *w, double *xc, double *pos);
+const ttb_sub *ttb_subsys_sub(const ttb_subsys *s, int k);
+int ttb_subsys_first(const ttb_subsys *s, int k);
+const double *ttb_subsys_minv(const ttb_subsys *s, const double *w, int k);
 
 #ifdef __cplusplus
 }

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ttb_dense.h"
 #include "ttb_names.h"
 #include "ttb_static.h"
 
@@ -16,8 +15,7 @@ struct ttb_sens {
   int nf, with_sens, nqa; /* nqa: coordinates of the system integrated now */
   int *cols, *pidx;       /* jac_p column and parameter index of each p_k */
   /* scratch of the augmented rhs, the initial state and the outputs */
-  double *x, *xd, *sx, *sxd, *jx, *jp, *kd, *g, *ojx, *oja, *ojp;
-  int *piv;
+  double *x, *xd, *sx, *sxd, *jx, *jp, *g, *ojx, *oja, *ojp;
   ttb_sparsity aug_sp; /* the block-diagonal Newton Jacobian of aug */
   ttb_system aug, plain;
 };
@@ -123,7 +121,6 @@ void ttb_sens_free(ttb_sens *s) {
   free((int *)s->aug_sp.colind);
   free(s->cols);
   free(s->x);
-  free(s->piv);
   free(s);
 }
 
@@ -136,16 +133,15 @@ int ttb_sens_alloc(ttb_sens **out, const ttb_model *m, int nf, const int *cols, 
   if (!s) return ttb_fail(err, TTB_ENOMEM, "out of memory for sensitivities");
   s->m = m;
   s->nf = nf;
-  n = 4 * nx + nnz + nx * nfit + 3 * nq * nq + nq * nfit + ny * (nx + nq + nfit);
+  n = 4 * nx + nnz + nx * nfit + nq * nfit + ny * (nx + nq + nfit);
   s->x = malloc(sizeof(double) * n);
   s->cols = malloc(sizeof(int) * (size_t)(2 * nf + 1));
-  s->piv = malloc(sizeof(int) * (nq + 1));
-  if (!s->x || !s->cols || !s->piv || !(s->in = ttb_instance_new(m, err))) {
+  if (!s->x || !s->cols || !(s->in = ttb_instance_new(m, err))) {
     ttb_sens_free(s);
     return ttb_fail(err, TTB_ENOMEM, "out of memory for the sensitivities of model %s", m->name);
   }
   s->xd = s->x + nx, s->sx = s->xd + nx, s->sxd = s->sx + nx, s->jx = s->sxd + nx;
-  s->jp = s->jx + nnz, s->kd = s->jp + nx * nfit, s->g = s->kd + 3 * nq * nq;
+  s->jp = s->jx + nnz, s->g = s->jp + nx * nfit;
   s->ojx = s->g + nq * nfit, s->oja = s->ojx + ny * nx, s->ojp = s->oja + ny * nq;
   s->pidx = s->cols + nf;
   for (k = 0; k < nf; k++) {
@@ -192,29 +188,25 @@ static int model_fail(const ttb_sens *s, const char *fn, int rc, double t, ttb_e
   return ttb_model_fail(err, s->m, fn, rc, at);
 }
 
-/* dq0/dp_k = -K^-1 dg/dp_k into the Q part of X0, K from static_residual and
-   dg/dp from static_jac_p at the equilibrium q0 = s->x. */
+/* dq0/dp_k = -K^-1 dg/dp_k into the Q part of X0 (whose blocks 1 .. nf lie
+   one after the other, nq each), dg/dp from static_jac_p at the equilibrium
+   q0 = s->x, K solved as the static solver solves it (sparse for a large
+   model: no nq x nq matrix). */
 static int static_sensitivities(ttb_sens *s, double t0, double *X0, ttb_error *err) {
   const ttb_model *m = s->m;
   const int nq = m->nq;
   const double *p = s->in->p, *w = s->in->w;
-  double *kv = s->kd, *a = kv + (size_t)nq * nq, *colmax = a + (size_t)nq * nq, *g;
-  int k, i, rc, sing;
-  if ((rc = m->static_residual(t0, s->x, p, w, NULL, kv)))
-    return model_fail(s, "static_residual", rc, t0, err);
+  int k, i, rc;
   if ((rc = m->static_jac_p(t0, s->x, p, w, s->g)))
     return model_fail(s, "static_jac_p", rc, t0, err);
-  ttb_csc_to_dense(m->stiff_sparsity, kv, a, colmax);
-  if ((sing = ttb_lu_factor(nq, a, s->piv, colmax, 1e-12)) >= 0)
-    return ttb_fail(err, TTB_ESINGULAR,
-                    "model %s: initial sensitivities: K = dg/dq is singular at coordinate %s",
-                    m->name, m->coord_names[sing]);
-  for (k = 0; k < s->nf; k++) {
-    g = X0 + (size_t)(1 + k) * nq;
-    for (i = 0; i < nq; i++) g[i] = -s->g[i + (size_t)s->cols[k] * nq];
-    ttb_lu_solve(nq, a, s->piv, g);
+  for (k = 0; k < s->nf; k++)
+    for (i = 0; i < nq; i++) X0[(size_t)(1 + k) * nq + i] = -s->g[i + (size_t)s->cols[k] * nq];
+  if ((rc = ttb_static_solve_columns(m, p, w, t0, s->x, s->nf, X0 + nq, err)) && err) {
+    char msg[TTB_ERROR_MAX];
+    snprintf(msg, sizeof msg, "%s", err->msg);
+    snprintf(err->msg, sizeof err->msg, "initial sensitivities: %.2000s", msg);
   }
-  return 0;
+  return rc;
 }
 
 int ttb_sens_initial_state(ttb_sens *s, double t0, int from_rest, double *X0, ttb_error *err) {

@@ -17,7 +17,7 @@ find_package(SUNDIALS 6 REQUIRED COMPONENTS ${TTB_SUNDIALS_COMPONENTS})
 # which then depends on no symbol of the program that loads it.
 add_library(ttb_kernels STATIC
   ttb_status.c ttb_text.c
-  ttb_sub_spec.c ttb_sub_layout.c ttb_sub_pattern.c ttb_sub_assemble.c ttb_sub_kernels.c ttb_subsys.c)
+  ttb_sub_spec.c ttb_sub_layout.c ttb_sub_pattern.c ttb_sub_assemble.c ttb_sub_kernels.c ttb_subsys.c ttb_subsys_sens.c)
 set_target_properties(ttb_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON C_EXTENSIONS OFF
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 target_include_directories(ttb_kernels PUBLIC

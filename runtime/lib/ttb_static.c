@@ -185,6 +185,31 @@ done:
   return rc;
 }
 
+int ttb_static_solve_columns(const ttb_model *m, const double *p, const double *w, double t,
+                             const double *q, int nb, double *B, ttb_error *err) {
+  const int n = m->nq;
+  const ttb_sparsity *sp = m->stiff_sparsity;
+  stiffness k;
+  double *kv = malloc(sizeof(double) * ((size_t)sp->colind[n] + 1));
+  int rc, where;
+  if (!kv) return ttb_fail(err, TTB_ENOMEM, "out of memory for a %d x %d stiffness matrix", n, n);
+  if (!(rc = stiffness_init(&k, m, n >= TTB_STATIC_SPARSE_MIN, err)) &&
+      !(rc = residual(m, p, w, t, q, NULL, kv, err))) {
+    where = stiffness_factor(&k, kv, &rc);
+    if (rc)
+      rc = ttb_fail(err, rc, "model %s: the sparse LU (KLU) of the stiffness matrix failed%s",
+                    m->name, rc == TTB_ENOMEM ? ": out of memory" : "");
+    else if (where >= 0)
+      rc = ttb_fail(err, TTB_ESINGULAR,
+                    "model %s: stiffness matrix K = dg/dq is singular at coordinate %s", m->name,
+                    where < n ? m->coord_names[where] : "unknown");
+    for (int c = 0; c < nb && !rc; c++) stiffness_solve(&k, B + (size_t)c * (size_t)n);
+  }
+  stiffness_free(&k);
+  free(kv);
+  return rc;
+}
+
 int ttb_initial_state(const ttb_model *m, const double *p, const double *w, double t0,
                       double *x0, ttb_error *err) {
   memset(x0, 0, sizeof(double) * (size_t)m->nx);

@@ -583,3 +583,18 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   }
   return 0;
 }
+
+/* ---- accessors (ttb_subsys_sens.c) ---- */
+
+int ttb_subsys_core_state(const ttb_subsys *s, double t, const double *x, const double *xdot,
+                          const double *p, const double *w, double *xc, double *pos) {
+  return s->built ? core_state(s, t, x, xdot, p, w, xc, pos) : -1;
+}
+
+const ttb_sub *ttb_subsys_sub(const ttb_subsys *s, int k) { return s->built->sub[k]; }
+
+int ttb_subsys_first(const ttb_subsys *s, int k) { return s->built->at[k]; }
+
+const double *ttb_subsys_minv(const ttb_subsys *s, const double *w, int k) {
+  return sub_w(s, w, k, TTB_SUB_MINV);
+}

@@ -4,7 +4,7 @@ add_library(ttb_fit_test STATIC fit_test.c)
 target_link_libraries(ttb_fit_test PUBLIC ttb_fit ttb_app ttb_sweep)
 target_include_directories(ttb_fit_test PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_SOURCE_DIR}/tests)
 
-foreach(name sens recover identify curve input)
+foreach(name sens recover identify curve input fe)
   add_executable(test_fit_${name} test_fit_${name}.c)
   set_target_properties(test_fit_${name} PROPERTIES C_EXTENSIONS OFF)
   target_link_libraries(test_fit_${name} PRIVATE ttb_fit_test)
