@@ -11,6 +11,8 @@
 #include "ttb_sweep_run.h"
 
 #define STATIC_STEPS 2000      /* train positions per span in the static crossing */
+#define FE_STATIC_MODES 25     /* sine modes of a finite-element deck's static deflection */
+#define FE_PER_HALF_WAVE 4     /* elements per half-wave of the top mode */
 static const double PI = 3.14159265358979323846;
 
 void ttb_check_defaults(ttb_check_opts *o) {
@@ -33,19 +35,57 @@ static int deck_modes(const ttb_model *m) {
   return n;
 }
 
+int ttb_check_elements(const ttb_bridge *b) {
+  return b->elements > 0 ? b->elements
+                         : FE_PER_HALF_WAVE * ttb_en_modes(b->span, b->EI, b->mass, NULL);
+}
+
+/* The value of m's structural argument name, NaN when it has none. */
+static double model_arg(const ttb_model *m, const char *name) {
+  for (int i = 0; i < m->narg; i++)
+    if (strcmp(m->arg_names[i], name) == 0) return m->arg_values[i];
+  return NAN;
+}
+
+/* The finite-element deck: m laid out for b, its Rayleigh damping through n_0
+   and the top mode at zeta, and the lowest damping ratio of the modes between. */
+static int fe_deck(const ttb_bridge *b, const ttb_model *m, ttb_check_result *r,
+                   ttb_error *err) {
+  double w1 = 2.0 * PI * r->n0, w2 = 2.0 * PI * ttb_en_frequency(r->modes, b->span, b->EI, b->mass);
+  r->fe_deck = 1;
+  r->elements = ttb_check_elements(b);
+  if (model_arg(m, "SPAN") != b->span || model_arg(m, "ELEMENTS") != r->elements)
+    return ttb_fail(err, TTB_EINVAL, "%s: model %s is not laid out for a span of %g m in %d "
+                    "elements (open models/hslm_fe_bridge.lua with --arg SPAN and ELEMENTS)",
+                    b->where, m->name, b->span, r->elements);
+  if (b->coupled)
+    return ttb_fail(err, TTB_EINVAL, "%s: a deck of finite elements is checked with moving "
+                    "forces only, not coupled vehicles", b->where);
+  r->rayleigh_a = 2.0 * r->zeta * w1 * w2 / (w1 + w2);
+  r->rayleigh_b = 2.0 * r->zeta / (w1 + w2);
+  r->zeta_low = r->zeta, r->zeta_low_mode = 1;
+  for (int i = 2; i < r->modes; i++) {
+    double w = 2.0 * PI * ttb_en_frequency(i, b->span, b->EI, b->mass);
+    double z = r->rayleigh_a / (2.0 * w) + r->rayleigh_b * w / 2.0;
+    if (z < r->zeta_low) r->zeta_low = z, r->zeta_low_mode = i;
+  }
+  return 0;
+}
+
 /* The bridge's numbers that need no simulation. */
 static int numbers(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb_model *m,
                    ttb_check_result *r, ttb_error *err) {
-  int j;
+  int j, rc;
   r->n0 = ttb_en_frequency(1, b->span, b->EI, b->mass);
   r->modes = ttb_en_modes(b->span, b->EI, b->mass, &r->f_max);
-  if (r->modes > deck_modes(m))
+  if (!b->fe_deck && r->modes > deck_modes(m))
     return ttb_fail(err, TTB_EINVAL, "%s: n_0 = %.3g Hz: the modes up to %.3g Hz are %d, more "
                     "than the %d of models/ttb/hslm_span.lua, which needs n_0 of at least 1.2 Hz",
                     b->where, r->n0, r->f_max, r->modes, deck_modes(m));
   r->zeta_table = ttb_en_damping(b->structure, b->span);
   r->dzeta = ttb_en_extra_damping(b->span);
   r->zeta = r->zeta_table + r->dzeta;
+  if (b->fe_deck && (rc = fe_deck(b, m, r, err))) return rc;
   r->phi2 = ttb_en_phi2(b->span);
   r->phi3 = ttb_en_phi3(b->span);
   r->phi = b->careful_track ? r->phi2 : r->phi3;
@@ -55,7 +95,8 @@ static int numbers(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb_
     double P[TTB_HSLM_MAX_AXLES];
     int k;
     for (k = 0; k < trains[j].naxles; k++) P[k] = trains[j].P;
-    r->y_stat[j] = ttb_en_static_crossing(b->span, b->EI, r->modes, trains[j].x, P,
+    r->y_stat[j] = ttb_en_static_crossing(b->span, b->EI, b->fe_deck ? FE_STATIC_MODES : r->modes,
+                                          trains[j].x, P,
                                           trains[j].naxles, b->span / STATIC_STEPS);
   }
   return 0;
@@ -71,19 +112,25 @@ static int define(const ttb_bridge *b, const ttb_model *m, const ttb_check_resul
                                                 "acc_q3:max_abs", "disp_mid:max_abs"};
   char sets[5][64], speeds[128], spec[TTB_SWEEP_TEXT];
   const char *set_ptrs[5];
-  int k, rc;
-  snprintf(sets[0], sizeof sets[0], "L=%.17g", b->span);
-  snprintf(sets[1], sizeof sets[1], "EI=%.17g", b->EI);
-  snprintf(sets[2], sizeof sets[2], "mu=%.17g", b->mass);
-  snprintf(sets[3], sizeof sets[3], "zeta=%.17g", r->zeta);
-  snprintf(sets[4], sizeof sets[4], "modes=%d", r->modes);
-  for (k = 0; k < 5; k++) set_ptrs[k] = sets[k];
-  if ((rc = ttb_sweep_init(s, m, set_ptrs, 5, err))) return rc;
+  int k, rc, nsets = b->fe_deck ? 4 : 5;
+  snprintf(sets[0], sizeof sets[0], "EI=%.17g", b->EI);
+  snprintf(sets[1], sizeof sets[1], "mu=%.17g", b->mass);
+  if (b->fe_deck) { /* the span is the model's argument SPAN */
+    snprintf(sets[2], sizeof sets[2], "a=%.17g", r->rayleigh_a);
+    snprintf(sets[3], sizeof sets[3], "b=%.17g", r->rayleigh_b);
+  } else {
+    snprintf(sets[2], sizeof sets[2], "L=%.17g", b->span);
+    snprintf(sets[3], sizeof sets[3], "zeta=%.17g", r->zeta);
+    snprintf(sets[4], sizeof sets[4], "modes=%d", r->modes);
+  }
+  for (k = 0; k < nsets; k++) set_ptrs[k] = sets[k];
+  if ((rc = ttb_sweep_init(s, m, set_ptrs, nsets, err))) return rc;
   s->integ = o->integ;
   if (!o->user_atol) { /* a modal amplitude of the top mode whose acceleration is
-                           1e-3 of the limit (bench_check: 1e-4 of the peaks) */
+                           1e-3 of the limit (bench_check: 1e-4 of the peaks); of a
+                           finite-element deck, that deflection at a node */
     double w = 2.0 * PI * ttb_en_frequency(r->modes, b->span, b->EI, b->mass);
-    s->integ.atol = 1e-3 * r->acc_limit / (w * w) * sqrt(b->span / 2.0);
+    s->integ.atol = 1e-3 * r->acc_limit / (w * w) * (b->fe_deck ? 1.0 : sqrt(b->span / 2.0));
   }
   snprintf(speeds, sizeof speeds, "v=%.10g:%.10g:%.10g", b->lowest_speed / 3.6,
            1.2 * b->line_speed / 3.6, b->speed_step / 3.6);

@@ -17,6 +17,16 @@
  *                  the static design with Phi and Load Model 71 covers the
  *                  dynamic effect of the HSLM trains (EN 1991-2 6.4.6.5(3))
  *   resonance      v_i = n_0 D / i of each train, marked on the envelopes.
+ * With a deck of finite elements (b->fe_deck: models/hslm_fe_bridge.lua,
+ * arguments SPAN = L and ELEMENTS) the span is a beam of Hermite elements,
+ * 4 per half-wave of the top mode unless the bridge gives its own count (the
+ * top mode's frequency then within 0.9 % of the beam's: lumped mass, error
+ * about 0.134 (i / N)^2, measured with ttb modes), and the damping is
+ * Rayleigh's C = a M + b K through n_0 and the top mode n_modes at zeta:
+ *   a = 2 zeta w1 w2 / (w1 + w2),  b = 2 zeta / (w1 + w2),
+ * so that the modes in between have zeta_i = a / (2 w_i) + b w_i / 2 < zeta
+ * (the lowest reported) and those above more. y_stat is then the beam's own
+ * (FE_STATIC_MODES sine modes, within 3e-5 of the exact beam).
  * With coupled vehicles (b->coupled: one model per train,
  * models/hslm_coupled.lua, argument TRAIN) each train is its own sweep over the speeds, and the
  * passengers' comfort is collected as well: for every car body k the peak
@@ -67,12 +77,23 @@ typedef struct ttb_check_result {
   ttb_check_peak acc_max, disp_max, factor_max; /* factor: 1 + phi'_dyn */
   double dyn_deflection; /* (1 + phi'_dyn) y_stat of the governing train, the largest [m] */
   int dyn_train;
+  int fe_deck, elements; /* the deck of finite elements and its elements (0: sine modes) */
+  double rayleigh_a, rayleigh_b; /* its damping C = a M + b K [1/s, s] */
+  double zeta_low;      /* its lowest modal damping ratio among the modes in use */
+  int zeta_low_mode;
   double seconds;       /* wall time of the sweep */
   int threads;
 } ttb_check_result;
 
-/* Runs the check of b against trains with models[0] (hslm_bridge, all trains) or,
-   when b->coupled, models[j] for train j (hslm_coupled with TRAIN = j + 1). */
+/* The elements of b's finite-element deck: b->elements, or 4 per half-wave
+   of the top mode the standard asks for (4 x its number). */
+int ttb_check_elements(const ttb_bridge *b);
+
+/* Runs the check of b against trains with models[0] (hslm_bridge, all trains;
+   with b->fe_deck hslm_fe_bridge with SPAN = b->span and ELEMENTS =
+   ttb_check_elements) or, when b->coupled, models[j] for train j (hslm_coupled
+   with TRAIN = j + 1). A deck of finite elements under coupled vehicles is
+   refused. */
 int ttb_check_run(const ttb_bridge *b, const ttb_hslm_train *trains,
                   const ttb_model *const *models, const ttb_check_opts *o, ttb_check_result *r,
                   ttb_error *err);

@@ -19,7 +19,8 @@
 
 static const char *const bridge_fields[] = {"name", "span", "EI", "mass", "structure",
                                             "ballasted", "line_speed", "lowest_speed",
-                                            "speed_step", "track", "vehicles", NULL};
+                                            "speed_step", "track", "vehicles", "deck",
+                                            "elements", NULL};
 
 /* Field key of the table at 1 as a number: missing (required) or not finite
    is an error naming the field and its meaning. */
@@ -107,7 +108,7 @@ static int l_bridge(lua_State *L) {
     for (k = bridge_fields; *k && strcmp(*k, lua_tostring(L, -1)) != 0; k++) {}
     if (!*k)
       ttb_sandbox_raise(L, "bridge: unknown field '%.64s' (known: name, span, EI, mass, structure, ballasted, "
-            "line_speed, lowest_speed, speed_step, track, vehicles)", lua_tostring(L, -1));
+            "line_speed, lowest_speed, speed_step, track, vehicles, deck, elements)", lua_tostring(L, -1));
   }
   snprintf(b->name, sizeof b->name, "%s", text(L, "name", ""));
   if (ttb_text_has_control(b->name, 0))
@@ -156,6 +157,19 @@ static int l_bridge(lua_State *L) {
     ttb_sandbox_raise(L, "bridge: vehicles '%.64s' is \"moving_forces\" (axle loads) or \"coupled\" "
                       "(vehicle models of the trains)", s);
   b->coupled = strcmp(s, "coupled") == 0;
+  s = text(L, "deck", "modal");
+  if (strcmp(s, "modal") != 0 && strcmp(s, "fe") != 0)
+    ttb_sandbox_raise(L, "bridge: deck '%.64s' is \"modal\" (sine modes) or \"fe\" (a beam of "
+                      "finite elements)", s);
+  b->fe_deck = strcmp(s, "fe") == 0;
+  {
+    double n = number(L, "elements", "elements of the finite-element deck", 0, 0.0);
+    const char *bad = n != 0.0 ? ttb_check_elements_invalid(n) : NULL;
+    if (bad) ttb_sandbox_raise(L, "bridge: elements = %g: %s", n, bad);
+    if (n != 0.0 && !b->fe_deck)
+      ttb_sandbox_raise(L, "bridge: elements = %g belongs to deck = \"fe\"", n);
+    b->elements = (int)n;
+  }
   bound_work(L, b);
   return 0;
 }
@@ -191,6 +205,11 @@ int ttb_bridge_load(const char *path, ttb_bridge *b, ttb_error *err) {
                   "mass = ..., structure = ..., ballasted = ..., line_speed = ... }", path);
   ttb_sandbox_close(L);
   return rc;
+}
+
+const char *ttb_check_elements_invalid(double n) {
+  if (n >= 4 && n <= TTB_CHECK_ELEMENTS_MAX && n == floor(n) && fmod(n, 4) == 0) return NULL;
+  return "a multiple of 4 from 4 to 2000 (midspan and the quarter points are nodes)";
 }
 
 /* ---- the HSLM-A table ---- */

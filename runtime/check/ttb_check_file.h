@@ -18,6 +18,9 @@
  *     track = "standard",                  -- optional: "standard" (Phi_3) or "careful" (Phi_2)
  *     vehicles = "moving_forces",          -- optional: "moving_forces" (the trains as axle
  *                                          -- loads) or "coupled" (as vehicles, ttb.hslm_train)
+ *     deck = "modal",                      -- optional: "modal" (sine modes) or "fe" (a beam
+ *                                          -- of finite elements, models/hslm_fe_bridge.lua)
+ *     elements = 16,                       -- optional with deck = "fe": a multiple of 4
  *   }
  * A missing, unknown, non-finite or non-physical value stops the reading with
  * the file and the line of the bridge call.
@@ -42,7 +45,16 @@ typedef struct ttb_bridge {
   double line_speed, lowest_speed, speed_step; /* km/h */
   int careful_track;            /* Phi_2 (carefully maintained) instead of Phi_3 */
   int coupled;                  /* the trains as coupled vehicles instead of moving forces */
+  int fe_deck;                  /* the span as a beam of finite elements, not sine modes */
+  int elements;                 /* its elements; 0: 4 per half-wave of the top mode (ttb_check.h) */
 } ttb_bridge;
+
+/* The most elements of a finite-element deck. */
+#define TTB_CHECK_ELEMENTS_MAX 2000
+
+/* NULL when n is an element count of a finite-element deck, else what it
+   must be (for a message). */
+const char *ttb_check_elements_invalid(double n);
 
 /* Reads the bridge file path into b. TTB_EINVAL with "file:line: ..." for a
    bad value, TTB_EIO for a file that cannot be read. */

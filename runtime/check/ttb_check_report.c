@@ -92,6 +92,13 @@ static void bridge_table(FILE *fp, const ttb_bridge *b, const ttb_check_result *
           r->modes, r->f_max);
   fprintf(fp, "| damping ζ | %.3f %% = %.3f %% (Table 6.6) + %.3f %% (Δζ, eq. 6.13) |\n",
           100 * r->zeta, 100 * r->zeta_table, 100 * r->dzeta);
+  if (r->fe_deck)
+    fprintf(fp, "| deck | a beam of %d finite elements (Euler–Bernoulli, lumped mass); Rayleigh "
+            "damping C = a M + b K, a = %.4g 1/s, b = %.4g s: ζ at n₀ and mode %d, %.3f %% at "
+            "mode %d between them (the lowest), more above |\n", r->elements, r->rayleigh_a,
+            r->rayleigh_b, r->modes, 100 * r->zeta_low, r->zeta_low_mode);
+  else
+    fprintf(fp, "| deck | its %d sine modes, ζ in each |\n", r->modes);
   fprintf(fp, "| dynamic factors | Φ₂ = %.3f, Φ₃ = %.3f (L_Φ = L), used: %s |\n", r->phi2,
           r->phi3, b->careful_track ? "Φ₂" : "Φ₃");
   lo = hi = r->y_stat[0];
@@ -158,12 +165,14 @@ static void markdown(FILE *fp, const ttb_bridge *b, const ttb_hslm_train *trains
   fprintf(fp, "# Dynamic check: ");
   md_text(fp, b->name[0] ? b->name : name);
   fprintf(fp, "\n\nEN 1991-2 6.4.6 dynamic analysis against the ten HSLM-A trains (Annex E) as "
-              "%s on the simply supported span in %d sine modes, every speed from "
-              "%g to %g km/h. Bridge file: ",
+              "%s on the simply supported span ",
           r->coupled ? "coupled vehicles (car bodies and bogies on their suspensions, wheelsets on "
                        "the deck, the axle forces P of the moving-force train; docs/hslm.md)"
-                     : "moving axle loads",
-          r->modes, b->lowest_speed, 1.2 * b->line_speed);
+                     : "moving axle loads");
+  if (r->fe_deck) fprintf(fp, "as a beam of %d finite elements", r->elements);
+  else fprintf(fp, "in %d sine modes", r->modes);
+  fprintf(fp, ", every speed from %g to %g km/h. Bridge file: ", b->lowest_speed,
+          1.2 * b->line_speed);
   md_code(fp, b->file);
   fprintf(fp, ". **Overall: %s.**\n\n", pass ? "passes" : "FAILS");
   bridge_table(fp, b, r);

@@ -34,6 +34,13 @@ static const char usage[] =
     "                     per train, and the report adds the passengers' comfort: the peak\n"
     "                     car-body acceleration against EN 1990 Table A2.9 and Sperling's Wz\n"
     "                     (and OUT/NAME_check_comfort.png)\n"
+    "  --deck D           modal (default, or the bridge file's deck key): the span's sine modes,\n"
+    "                     zeta in each; fe: a beam of finite elements (models/hslm_fe_bridge.lua,\n"
+    "                     generated once per span and element count), 4 elements per half-wave\n"
+    "                     of the top mode, Rayleigh damping C = a M + b K at zeta in the first\n"
+    "                     and the top mode (less between them: the report gives the lowest);\n"
+    "                     moving forces only\n"
+    "  --elements N       the fe deck's elements (a multiple of 4; or the bridge file's elements)\n"
     TTB_CLI_INTEGRATE_USAGE
     "                     (default dopri5, rtol 1e-4, atol: the top mode's amplitude of 1e-3 x the\n"
     "                     acceleration limit)\n"
@@ -46,6 +53,8 @@ static const char usage[] =
 
 typedef struct args {
   const char *bridge, *out, *vehicles; /* vehicles: NULL for the bridge file's choice */
+  const char *deck;                    /* NULL for the bridge file's choice */
+  int elements;                        /* 0 for the bridge file's choice */
   ttb_check_opts o;
 } args;
 
@@ -76,6 +85,16 @@ static int parse(int argc, char **argv, args *a) {
       a->vehicles = argv[++i];
       if (strcmp(a->vehicles, "moving_forces") != 0 && strcmp(a->vehicles, "coupled") != 0)
         return ttb_cli_usage("--vehicles %s: moving_forces or coupled", a->vehicles);
+    } else if (strcmp(o, "--deck") == 0) {
+      a->deck = argv[++i];
+      if (strcmp(a->deck, "modal") != 0 && strcmp(a->deck, "fe") != 0)
+        return ttb_cli_usage("--deck %s: modal or fe", a->deck);
+    } else if (strcmp(o, "--elements") == 0) {
+      const char *bad;
+      if (ttb_cli_number(o, argv[++i], &v)) return TTB_EXIT_USAGE;
+      if ((bad = ttb_check_elements_invalid(v)))
+        return ttb_cli_usage("--elements %s: a multiple of 4 from 4 to 2000", argv[i]);
+      a->elements = (int)v;
     } else if (strcmp(o, "--threads") == 0) {
       if (ttb_cli_number(o, argv[++i], &v)) return TTB_EXIT_USAGE;
       if (!(v >= 1.0 && v <= 256.0 && v == floor(v)))
@@ -123,16 +142,35 @@ static void summary(const ttb_bridge *b, const ttb_hslm_train *trains, const ttb
     printf("  Sperling Wz %.2f (HSLM-%s at %.1f km/h): %s\n", r->wz_max.value,
            trains[r->wz_max.train].name, 3.6 * r->wz_max.speed, ttb_sperling_grade(r->wz_max.value));
   }
-  printf("  %ld crossings (%s) in %.2f s on %d threads\n", r->nspeeds * TTB_HSLM_TRAINS,
-         r->coupled ? "coupled vehicles" : "moving forces", r->seconds, r->threads);
+  if (r->fe_deck)
+    printf("  deck: %d finite elements, Rayleigh damping a = %.4g 1/s, b = %.4g s (zeta at n0 "
+           "and mode %d; lowest %.3f %% at mode %d)\n", r->elements, r->rayleigh_a,
+           r->rayleigh_b, r->modes, 100 * r->zeta_low, r->zeta_low_mode);
+  printf("  %ld crossings (%s, %s deck) in %.2f s on %d threads\n", r->nspeeds * TTB_HSLM_TRAINS,
+         r->coupled ? "coupled vehicles" : "moving forces", r->fe_deck ? "finite-element" : "modal",
+         r->seconds, r->threads);
 }
 
-/* The models of the check: hslm_bridge, or the ten coupled trains of the
-   library's hslm_coupled.lua, its argument TRAIN = 1 .. 10. */
-static int open_models(int coupled, ttb_model_handle *h, const ttb_model **models) {
+/* The models of the check: hslm_bridge, the library's hslm_fe_bridge.lua laid
+   out for b, or the ten coupled trains of its hslm_coupled.lua, argument
+   TRAIN = 1 .. 10. */
+static int open_models(const ttb_bridge *b, ttb_model_handle *h, const ttb_model **models) {
   char lib[4096], path[4096], train[32];
   ttb_cli_args args;
-  int j;
+  int j, coupled = b->coupled;
+  if (b->fe_deck && !coupled) {
+    char span[64], elements[64];
+    ttb_library_path(lib, sizeof lib);
+    snprintf(span, sizeof span, "SPAN=%.17g", b->span);
+    snprintf(elements, sizeof elements, "ELEMENTS=%d", ttb_check_elements(b));
+    args.n = 0;
+    if (ttb_pathf(path, "%s/hslm_fe_bridge.lua", lib) ||
+        ttb_cli_arg_option("--arg", span, &args) != 1 ||
+        ttb_cli_arg_option("--arg", elements, &args) != 1 || ttb_cli_open_args(path, &args, &h[0]))
+      return -1;
+    models[0] = h[0].model;
+    return 0;
+  }
   if (!coupled) {
     if (ttb_cli_open("hslm_bridge", &h[0])) return -1;
     models[0] = h[0].model;
@@ -171,6 +209,14 @@ int ttb_cmd_check(int argc, char **argv) {
     return EXIT_FAILURE;
   }
   if (a.vehicles) b.coupled = strcmp(a.vehicles, "coupled") == 0;
+  if (a.deck) b.fe_deck = strcmp(a.deck, "fe") == 0;
+  if (a.elements) b.elements = a.elements;
+  if (b.fe_deck && b.coupled) {
+    fprintf(stderr, "ttb: %s: a deck of finite elements (--deck fe) is checked with moving forces "
+            "only, not coupled vehicles\n", b.where);
+    return EXIT_FAILURE;
+  }
+  if (b.elements && !b.fe_deck) return ttb_cli_usage("%s", "--elements belongs to --deck fe");
   stem(a.bridge, name, sizeof name);
   if (ttb_pathf(sweep_path, "%s/%s_check_sweep.csv", a.out, name))
     return ttb_cli_usage("--out %s: the path is too long", a.out);
@@ -180,7 +226,7 @@ int ttb_cmd_check(int argc, char **argv) {
   }
   a.o.sweep_path = sweep_path;
   memset(h, 0, sizeof h);
-  if (open_models(b.coupled, h, models)) {
+  if (open_models(&b, h, models)) {
     for (j = 0; j < TTB_HSLM_TRAINS; j++) ttb_model_close(&h[j]);
     return EXIT_FAILURE;
   }

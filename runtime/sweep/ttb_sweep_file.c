@@ -112,6 +112,11 @@ char *ttb_sweep_file_header(const ttb_sweep *s) {
     add(&t, ")\n");
   }
   add(&t, "# set %s\n", s->overrides[0] ? s->overrides : "(the defaults)");
+  for (k = 0; k < m->narg; k++) { /* the structural arguments the model was made with */
+    char num[32];
+    add(&t, "%s%s=%s%s", k ? ", " : "# arguments ", m->arg_names[k],
+        ttb_number_text(m->arg_values[k], num, sizeof num), k + 1 < m->narg ? "" : "\n");
+  }
   inputs_lines(s, &t);
   integrator_line(s, &t);
   for (a = 0; a < s->naxes; a++) {
