@@ -126,6 +126,7 @@ static int define(const ttb_bridge *b, const ttb_model *m, const ttb_check_resul
   for (k = 0; k < nsets; k++) set_ptrs[k] = sets[k];
   if ((rc = ttb_sweep_init(s, m, set_ptrs, nsets, err))) return rc;
   s->integ = o->integ;
+  if (b->fe_deck && !o->user_method) s->integ.method = ttb_stepper_find("bdf");
   if (!o->user_atol) { /* a modal amplitude of the top mode whose acceleration is
                            1e-3 of the limit (bench_check: 1e-4 of the peaks); of a
                            finite-element deck, that deflection at a node */

@@ -45,6 +45,9 @@
 typedef struct ttb_check_opts {
   ttb_integrate_opts integ; /* dopri5, rtol 1e-4, atol from the acceleration limit by default */
   int user_atol;            /* integ.atol was given: keep it */
+  int user_method;          /* integ.method was given: keep it (else bdf for a
+                               finite-element deck, whose element modes make
+                               dopri5's steps small) */
   int threads;              /* 0: every core */
   int resume;               /* keep the rows of an interrupted check's sweep file */
   const char *sweep_path;   /* the sweep's result file, or NULL; with coupled vehicles

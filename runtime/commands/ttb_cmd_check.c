@@ -39,7 +39,7 @@ static const char usage[] =
     "                     generated once per span and element count), 4 elements per half-wave\n"
     "                     of the top mode, Rayleigh damping C = a M + b K at zeta in the first\n"
     "                     and the top mode (less between them: the report gives the lowest);\n"
-    "                     moving forces only\n"
+    "                     moving forces only, integrated by bdf unless --method is given\n"
     "  --elements N       the fe deck's elements (a multiple of 4; or the bridge file's elements)\n"
     TTB_CLI_INTEGRATE_USAGE
     "                     (default dopri5, rtol 1e-4, atol: the top mode's amplitude of 1e-3 x the\n"
@@ -78,6 +78,7 @@ static int parse(int argc, char **argv, args *a) {
       return used;
     if (used) {
       a->o.user_atol |= strcmp(o, "--atol") == 0;
+      a->o.user_method |= strcmp(o, "--method") == 0;
       i++;
     } else if (strcmp(o, "--out") == 0) {
       if (!(a->out = ttb_cli_folder(o, argv[++i]))) return TTB_EXIT_USAGE;
@@ -216,7 +217,7 @@ int ttb_cmd_check(int argc, char **argv) {
             "only, not coupled vehicles\n", b.where);
     return EXIT_FAILURE;
   }
-  if (b.elements && !b.fe_deck) return ttb_cli_usage("%s", "--elements belongs to --deck fe");
+  if (a.elements && !b.fe_deck) return ttb_cli_usage("%s", "--elements belongs to --deck fe");
   stem(a.bridge, name, sizeof name);
   if (ttb_pathf(sweep_path, "%s/%s_check_sweep.csv", a.out, name))
     return ttb_cli_usage("--out %s: the path is too long", a.out);

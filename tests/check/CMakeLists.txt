@@ -40,3 +40,9 @@ add_test(NAME check_coupled_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_check_c
 set_tests_properties(check_coupled_cli PROPERTIES ENVIRONMENT
   "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
 set_tests_properties(check_coupled_cli check_hslm_coupled PROPERTIES COST 1000) # start first
+
+# ttb check --deck fe against the modal check, and end to end.
+add_test(NAME check_fe_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_check_fe_cli.sh $<TARGET_FILE:ttb>
+  ${CMAKE_CURRENT_BINARY_DIR}/fe_cli)
+set_tests_properties(check_fe_cli PROPERTIES COST 300 ENVIRONMENT
+  "XDG_CACHE_HOME=${TTB_TEST_CACHE};TTB_GEN=${TTB_TEST_GEN};TTB_LIB=${CMAKE_SOURCE_DIR}/models")
