@@ -21,6 +21,9 @@ static const char usage[] =
     "  --check-gradient  compare the sensitivities with central differences of whole runs\n"
     "                    at the start values, then stop\n"
     TTB_CLI_ARG_USAGE
+    "  A model with finite-element substructures (fe.track, fe.beam) is fitted in its vehicle's\n"
+    "  and couplings' parameters (a substructure's own are refused when it is generated);\n"
+    "  use solver { method = \"bdf\" } (sparse KLU) or rk4 for it.\n"
     "  A time history's columns must be in s and in its output's unit. When the runs at the\n"
     "  fitted values read an input beyond its profile, the report is printed, not written,\n"
     "  and the exit status is 1.\n"

@@ -13,7 +13,8 @@
 # -0.04 %: the first refinement must divide it by 3 and the finest lie within
 # 0.5 %. (Its limit is not the modal check's to the last digit: the beam of
 # elements has modes 5, 7, ... that the three sine modes leave out, damped
-# by Rayleigh's law; at 32 elements it lies 0.25 % above, at 96 0.3 %.)
+# by Rayleigh's law; at 32 elements it lies 0.25 % above; HSLM-A1 alone at
+# 250 km/h: 0.11 and 0.23 % above at 48 and 96 elements.)
 #
 # End to end: the default element count (4 per half-wave of the top mode:
 # 12) and tolerances on two speeds; the exit status of a failing bridge (3),
