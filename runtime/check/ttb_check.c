@@ -35,9 +35,15 @@ static int deck_modes(const ttb_model *m) {
   return n;
 }
 
-int ttb_check_elements(const ttb_bridge *b) {
-  return b->elements > 0 ? b->elements
-                         : FE_PER_HALF_WAVE * ttb_en_modes(b->span, b->EI, b->mass, NULL);
+int ttb_check_elements(const ttb_bridge *b, int *n, ttb_error *err) {
+  double f_max;
+  int modes = ttb_en_modes(b->span, b->EI, b->mass, &f_max);
+  *n = b->elements > 0 ? b->elements : FE_PER_HALF_WAVE * modes;
+  if (*n > TTB_CHECK_ELEMENTS_MAX)
+    return ttb_fail(err, TTB_EINVAL, "%s: n_0 = %.3g Hz: the %d modes up to %.3g Hz need %d "
+                    "elements, more than %d", b->where, ttb_en_frequency(1, b->span, b->EI, b->mass),
+                    modes, f_max, *n, TTB_CHECK_ELEMENTS_MAX);
+  return 0;
 }
 
 /* The value of m's structural argument name, NaN when it has none. */
@@ -52,8 +58,9 @@ static double model_arg(const ttb_model *m, const char *name) {
 static int fe_deck(const ttb_bridge *b, const ttb_model *m, ttb_check_result *r,
                    ttb_error *err) {
   double w1 = 2.0 * PI * r->n0, w2 = 2.0 * PI * ttb_en_frequency(r->modes, b->span, b->EI, b->mass);
+  int rc;
   r->fe_deck = 1;
-  r->elements = ttb_check_elements(b);
+  if ((rc = ttb_check_elements(b, &r->elements, err))) return rc;
   if (model_arg(m, "SPAN") != b->span || model_arg(m, "ELEMENTS") != r->elements)
     return ttb_fail(err, TTB_EINVAL, "%s: model %s is not laid out for a span of %g m in %d "
                     "elements (open models/hslm_fe_bridge.lua with --arg SPAN and ELEMENTS)",

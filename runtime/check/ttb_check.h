@@ -88,9 +88,11 @@ typedef struct ttb_check_result {
   int threads;
 } ttb_check_result;
 
-/* The elements of b's finite-element deck: b->elements, or 4 per half-wave
-   of the top mode the standard asks for (4 x its number). */
-int ttb_check_elements(const ttb_bridge *b);
+/* *n = the elements of b's finite-element deck: b->elements, or 4 per
+   half-wave of the top mode the standard asks for (4 x its number);
+   TTB_EINVAL, naming the bridge's first frequency, when that is more than
+   TTB_CHECK_ELEMENTS_MAX (a very soft bridge). */
+int ttb_check_elements(const ttb_bridge *b, int *n, ttb_error *err);
 
 /* Runs the check of b against trains with models[0] (hslm_bridge, all trains;
    with b->fe_deck hslm_fe_bridge with SPAN = b->span and ELEMENTS =

@@ -161,9 +161,15 @@ static int open_models(const ttb_bridge *b, ttb_model_handle *h, const ttb_model
   int j, coupled = b->coupled;
   if (b->fe_deck && !coupled) {
     char span[64], elements[64];
+    ttb_error err;
+    int n;
+    if (ttb_check_elements(b, &n, &err)) {
+      fprintf(stderr, "ttb: %s\n", err.msg);
+      return -1;
+    }
     ttb_library_path(lib, sizeof lib);
     snprintf(span, sizeof span, "SPAN=%.17g", b->span);
-    snprintf(elements, sizeof elements, "ELEMENTS=%d", ttb_check_elements(b));
+    snprintf(elements, sizeof elements, "ELEMENTS=%d", n);
     args.n = 0;
     if (ttb_pathf(path, "%s/hslm_fe_bridge.lua", lib) ||
         ttb_cli_arg_option("--arg", span, &args) != 1 ||
