@@ -26,10 +26,10 @@ int ttb_cli_number(const char *opt, const char *s, double *v);
    into the ttb_integrate_opts *integ. */
 int ttb_cli_integrate_option(void *integ, const char *opt, const char *value);
 /* Their rows of a command's table, with their lines of its usage text;
-   atol_seen (an int *, or NULL) is set when --atol is given. */
-#define TTB_CLI_INTEGRATE_OPTIONS(integ, atol_seen)                                        \
-  TTB_OPTION_CALL("--method", integ, \
-   ttb_cli_integrate_option, \
+   atol_seen and method_seen (int *, or NULL) are set when --atol and --method are given. */
+#define TTB_CLI_INTEGRATE_OPTIONS(integ, atol_seen, method_seen)                                  \
+  TTB_OPTION_CALL_SEEN("--method", integ, \
+   ttb_cli_integrate_option, method_seen, \
    "  --method M         rk4 (fixed step, needs --dt), dopri5 (adaptive explicit, the\n"   \
    "                     default), bdf (adaptive implicit, for stiff models: fast\n"       \
    "                     modes a crossing barely excites, e.g. stiff contact springs),\n"  \

@@ -34,7 +34,7 @@ int ttb_cmd_run(int argc, char **argv) {
       TTB_CLI_ARG_OPTION(&margs),
       TTB_CLI_INPUT_OPTION(&inputs),
       TTB_CLI_MODES_OPTION(&modes),
-      TTB_CLI_INTEGRATE_OPTIONS(&o.integ, NULL),
+      TTB_CLI_INTEGRATE_OPTIONS(&o.integ, NULL, NULL),
       TTB_OPTION_NUMBER("--t-end", &o.t_end,
        "  --t-end T          end time [s] (default: the model's duration)\n"),
       TTB_CLI_OUT_OPTION(&o.out_dir, "  --out DIR          output directory (default out/)\n"),

@@ -89,7 +89,7 @@ static int parse(int argc, char **argv, args *a, int help) {
        "                     quantile over the seeds, OUT/MODEL_montecarlo_<statistic>.png them\n"
        "                     against the first other axis of several values (else a histogram)\n"),
       TTB_CLI_SET_FILE_OPTION(&a->sets),
-      TTB_CLI_INTEGRATE_OPTIONS(&a->integ, NULL),
+      TTB_CLI_INTEGRATE_OPTIONS(&a->integ, NULL, NULL),
       TTB_OPTION_TEXT("                     (each point's run chooses its own steps with dopri5)\n"),
       TTB_OPTION_WHOLE("--samples", &a->samples, 2, 1e9,
        "  --samples N        statistics sampled at every step and, with dopri5, between steps\n"

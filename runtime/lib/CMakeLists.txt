@@ -31,7 +31,8 @@ add_library(ttb_kernels STATIC
   substructure/ttb_sub_pattern.c
   substructure/ttb_sub_assemble.c
   substructure/ttb_sub_kernels.c
-  substructure/ttb_subsys.c)
+  substructure/ttb_subsys.c
+  substructure/ttb_subsys_sens.c)
 set_target_properties(ttb_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON C_EXTENSIONS OFF
   ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 target_include_directories(ttb_kernels PUBLIC
