@@ -79,8 +79,11 @@
  * cannot meet. On the low-rank way, whose Newton is exact and converges
  * quadratically (rho ~ 1e-5 on fe_coach), the iterate a_k + da_k is accepted
  * instead as soon as its own estimated error rho |da_k| / (1 - rho) is
- * below 0.1 (k >= 1, rho <= 0.3), and its rhs evaluated: the solve that
- * would only show da_{k+1} small is saved (a third of a step's solves).
+ * below 0.1 (k >= 1, rho <= 0.3), with F(t_{n+1}, x_{n+1}) = [v_{n+1},
+ * (a_{n+1} + alpha a_n') / (1 + alpha)], a_n' the acceleration of F(t_n,
+ * x_n): the relation the step's equation holds, which a_{n+1} satisfies
+ * within the same error. The solve that would only show da_{k+1} small,
+ * and the rhs before it, are saved (a third of a step's solves and rhs).
  * The state and F(t_{n+1}, x_{n+1}) the driver gets are those
  * of the accepted a_{n+1}. Failing with a fresh Jacobian (rho > 0.9, or 10
  * iterations) is TTB_ENOCONV, whose message names these causes.
@@ -585,7 +588,10 @@ static int nm_step(ttb_eval *e, double t, double h, const double *x, const doubl
     if (m->lr && iter > 0 && rho <= RHO_SLOW && rho * norm <= NEWTON_TOL * (1.0 - rho)) {
       plain(m); /* exact Newton: a + da, its error estimated as rho |da| / (1 - rho) */
       predict(m, h, x, xnew);
-      if ((rc = ttb_eval_rhs(e, t + h, xnew, knew))) return rc;
+      for (i = 0; i < nq; i++) { /* F(t_{n+1}, x_{n+1}) that a satisfies within that error */
+        knew[i] = xnew[nq + i];
+        knew[nq + i] = (m->a[i] + m->alpha * fn[i]) / (1.0 + m->alpha);
+      }
       break;
     }
     if (++iter >= MAX_ITER || !(rho <= RHO_DIVERGE) || (rho > RHO_SLOW && !fresh)) {
