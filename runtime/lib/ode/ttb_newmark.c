@@ -45,7 +45,10 @@
  * matrix or a new step size renews J0 at the current J; LOWRANK_MISSES = 2
  * renewals in a row for the rank (a model whose Jacobian moves everywhere,
  * as a wheel over a modal bridge's every mode) turn the run over to the
- * second way. models/fe_coach.lua: 11 430 rhs calls, 2 factorisations.
+ * second way, and so does a model beyond 174 762 coordinates, whose kept
+ * unit solves (3/2 LOWRANK_RANK columns of nq) would take more than
+ * LOWRANK_MAX_BYTES = 256 MiB. models/fe_coach.lua: 7 519 rhs calls, 2
+ * factorisations.
  *
  * Refactorised (sparse, and below 200 coordinates): the factorisation is kept
  * from step to step (modified Newton) and redone, with a new Jacobian, when
@@ -120,6 +123,8 @@ typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define LOWRANK_MIN_NQ 200 /* from this size J is solved as a low-rank change of a kept one */
 #define LOWRANK_RANK 128   /* ... changing in at most this many rows and columns (and nq / 4) */
+#define LOWRANK_MAX_BYTES (256.0 * 1024 * 1024) /* ... while its kept unit solves, 3/2 rank
+                                                   columns of nq, take at most this */
 #define LOWRANK_MISSES 2   /* ... until this many Jacobians in a row changed in more */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
@@ -295,7 +300,9 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
                     "pattern (%d x %d, %d entries)%s", label, o->method->name, nq, nq, nnz,
                     rc == TTB_ENOMEM ? ": out of memory" : "");
   }
-  if (nq >= LOWRANK_MIN_NQ && o->linear_solver == TTB_LINEAR_AUTO && (rc = lowrank_begin(m, njv))) {
+  if (nq >= LOWRANK_MIN_NQ && o->linear_solver == TTB_LINEAR_AUTO &&
+      1.5 * LOWRANK_RANK * sizeof(double) * (double)nq <= LOWRANK_MAX_BYTES &&
+      (rc = lowrank_begin(m, njv))) {
     free_state(m);
     return ttb_fail(err, rc, "%s: out of memory for method %s", label, o->method->name);
   }
