@@ -219,6 +219,10 @@ ex field_point(Model &m, int sub, int line, int order, int torder, const ex &x) 
     if (pt.sub == sub && pt.line == line && pt.order == order && pt.torder == torder &&
         pt.x.is_equal(x))
       return pt.sym;
+  if (m.points.size() >= TTB_SUB_MAX_POINTS)
+    throw Error("more than " + std::to_string(TTB_SUB_MAX_POINTS) +
+                " points read on substructures (each position, derivative and rate one): "
+                "the runtime's work per point grows with their square");
   static const char *const what[] = {"w", "slope", "curvature"};
   static const char *const rate[] = {"", "_rate", "_acc"};
   FieldPoint pt;

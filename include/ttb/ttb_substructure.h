@@ -102,6 +102,8 @@ extern "C" {
 
 #define TTB_SUB_MAX_BRIDGES 8
 #define TTB_SUB_MAX_INNER 16 /* inner supports of one deck or beam */
+#define TTB_SUB_MAX_POINTS 1024 /* points a model reads on its substructures (the generator's
+                                   limit: the point forces' Jacobian is points x state) */
 
 typedef enum ttb_sub_kind {
   TTB_SUB_TRACK = 1,  /* one rail (a 2D track: one rail's share) */

@@ -360,17 +360,20 @@ int ttb_subsys_precompute(const ttb_subsys *s, const double *p, double *w) {
   int rc = s->core_precompute(p, w);
   if (rc) return rc;
   int np = (int)(sizeof(ttb_sub_props) / sizeof(double));
-  double props[np * (s->nsub > 0 ? s->nsub : 1)];
-  memset(props, 0, sizeof props);
-  if ((rc = s->core_props(p, w, props))) return rc;
+  double *props = calloc((size_t)np * (size_t)(s->nsub > 0 ? s->nsub : 1), sizeof *props);
+  if (!props) return -1;
+  if ((rc = s->core_props(p, w, props))) goto done;
   for (int k = 0; k < s->nsub; ++k) {
     ttb_sub_props pr;
     memcpy(&pr, props + (size_t)np * (size_t)k, sizeof pr);
     rc = ttb_sub_assemble(s->built->sub[k], &pr, w + s->built->wat[k]);
-    if (rc > 0) return s->built->at[k] + rc; /* 1 + the coordinate */
-    if (rc < 0) return TTB_PRECOMPUTE_PROPERTY;
+    if (rc > 0) rc = s->built->at[k] + rc; /* 1 + the coordinate */
+    else if (rc < 0) rc = TTB_PRECOMPUTE_PROPERTY;
+    if (rc) break;
   }
-  return 0;
+done:
+  free(props);
+  return rc;
 }
 
 int ttb_subsys_rhs(const ttb_subsys *s, double t, const double *x, const double *p,
@@ -473,9 +476,15 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
   const ttb_sparsity *cj = s->core_jac, *lj = s->lam_jac;
   const int *col = s->jac->colind;
   double xc[nc + 1], xcd[2 * ng + 1], lam[nz + 1], pos[nz + 1];
-  double jc[cj->colind[cj->ncol] + 1], dl[nz * nc + 1]; /* the core's: small */
+  /* the core's Jacobian and the point forces' (nz x nc: on the heap) */
+  const size_t njc = (size_t)cj->colind[cj->ncol] + 1;
+  double *jc = malloc(sizeof(double) * (njc + (size_t)nz * (size_t)nc + 1)), *dl = jc + njc;
+  if (!jc) return -1;
   int rc = core_state(s, t, x, NULL, p, w, xc, pos);
-  if (rc || (rc = s->core_jac_x(t, xc, p, w, xcd, jc, lam, dl))) return rc;
+  if (rc || (rc = s->core_jac_x(t, xc, p, w, xcd, jc, lam, dl))) {
+    free(jc);
+    return rc;
+  }
   if (xdot) {
     memcpy(xdot, xcd, sizeof(double) * (size_t)ng);
     memcpy(xdot + nq, xcd + ng, sizeof(double) * (size_t)ng);
@@ -498,6 +507,7 @@ int ttb_subsys_jac_x(const ttb_subsys *s, double t, const double *x, const doubl
     }
   }
   add_forces(&h, lj, dl, nq, w, 1, jac);
+  free(jc);
   return 0;
 }
 
@@ -518,12 +528,17 @@ int ttb_subsys_mass(const ttb_subsys *s, double t, const double *q, const double
   if (!s->built) return -1;
   int ng = s->ng;
   size_t nq = (size_t)s->nq;
-  double Mg[ng * ng + 1];
+  double *Mg = malloc(sizeof(double) * ((size_t)ng * (size_t)ng + 1));
+  if (!Mg) return -1;
   int rc = s->core_mass(t, q, p, w, Mg);
-  if (rc) return rc;
+  if (rc) {
+    free(Mg);
+    return rc;
+  }
   memset(M, 0, sizeof(double) * nq * nq);
   for (int j = 0; j < ng; ++j)
     for (int i = 0; i < ng; ++i) M[(size_t)i + (size_t)j * nq] = Mg[i + j * ng];
+  free(Mg);
   for (int k = 0; k < s->nsub; ++k) {
     const double *minv = sub_w(s, w, k, TTB_SUB_MINV);
     size_t at = (size_t)s->built->at[k];
@@ -539,8 +554,11 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   int ng = s->ng, nz = s->nz, nc = ng + nz, nq = s->nq;
   const ttb_sparsity *cs = s->core_stiff, *ls = s->lam_stiff;
   double qc[2 * ng + nz + 1], pos[nz + 1], lam[nz + 1], gc[ng + 1];
-  double kc[cs->colind[cs->ncol] + 1], dl[nz * nc + 1]; /* the core's: small */
-  int rc = 0;
+  /* the core's stiffness and the point forces' (nz x nc: on the heap) */
+  const size_t nkc = (size_t)cs->colind[cs->ncol] + 1;
+  double *kc = malloc(sizeof(double) * (nkc + (size_t)nz * (size_t)nc + 1)), *dl = kc + nkc;
+  int rc = kc ? 0 : -1;
+  if (rc) return rc;
   {
     /* the core reads q at rest: velocities and the points' rates zero */
     memcpy(qc, q, sizeof(double) * (size_t)ng);
@@ -555,7 +573,10 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
   }
   /* core_static reads z from q[2 ng ..]: qc is laid out so */
   if (!rc) rc = s->core_static(t, qc, p, w, gc, kc, lam, dl);
-  if (rc) return rc;
+  if (rc) {
+    free(kc);
+    return rc;
+  }
   if (g) {
     memcpy(g, gc, sizeof(double) * (size_t)ng);
     for (int k = 0; k < s->nsub; ++k) {
@@ -581,6 +602,7 @@ int ttb_subsys_static_residual(const ttb_subsys *s, double t, const double *q, c
     }
     add_forces(&h, ls, dl, 0, w, 0, K);
   }
+  free(kc);
   return 0;
 }
 

@@ -32,9 +32,16 @@ int ttb_subsys_jac_p(const ttb_subsys *s, double t, const double *x, const doubl
   if (!s->built || !s->core_jac_p) return -1;
   const int ng = s->ng, nz = s->nz, nq = s->nq, nf = s->nfit;
   const size_t nx = 2 * (size_t)nq;
-  double xc[2 * ng + nz + 1], pos[nz + 1], jc[2 * ng * nf + 1], dl[nz * nf + 1];
+  double xc[2 * ng + nz + 1], pos[nz + 1];
+  /* the core's derivatives and the point forces' (on the heap: ng and nz times nf) */
+  double *jc = malloc(sizeof(double) * (2 * (size_t)ng * nf + (size_t)nz * nf + 2));
+  double *dl = jc + 2 * (size_t)ng * nf + 1;
+  if (!jc) return -1;
   int rc = ttb_subsys_core_state(s, t, x, NULL, p, w, xc, pos);
-  if (rc || (rc = s->core_jac_p(t, xc, p, w, jc, dl))) return rc;
+  if (rc || (rc = s->core_jac_p(t, xc, p, w, jc, dl))) {
+    free(jc);
+    return rc;
+  }
   memset(jac, 0, sizeof(double) * nx * (size_t)nf);
   for (int c = 0; c < nf; ++c) {
     double *col = jac + (size_t)c * nx;
@@ -50,6 +57,7 @@ int ttb_subsys_jac_p(const ttb_subsys *s, double t, const double *x, const doubl
         if (dof[i] >= 0) col[nq + at + dof[i]] += minv[dof[i]] * N[i] * d;
     }
   }
+  free(jc);
   return 0;
 }
 
@@ -96,13 +104,16 @@ int ttb_subsys_static_jac_p(const ttb_subsys *s, double t, const double *q, cons
                             const double *w, double *G) {
   if (!s->built || !s->core_static_jac_p) return -1;
   const int ng = s->ng, nz = s->nz, nq = s->nq, nf = s->nfit;
-  double qc[2 * ng + nz + 1], pos[nz + 1], gc[ng * nf + 1], dl[nz * nf + 1];
-  double *x = calloc(2 * (size_t)nq, sizeof *x); /* [q, 0]: at rest */
+  double qc[2 * ng + nz + 1], pos[nz + 1];
+  double *x = calloc(2 * (size_t)nq + (size_t)ng * nf + (size_t)nz * nf + 2, sizeof *x);
   if (!x) return -1;
-  memcpy(x, q, sizeof(double) * (size_t)nq);
+  double *gc = x + 2 * (size_t)nq, *dl = gc + (size_t)ng * nf + 1; /* on the heap */
+  memcpy(x, q, sizeof(double) * (size_t)nq); /* [q, 0]: at rest */
   int rc = ttb_subsys_core_state(s, t, x, NULL, p, w, qc, pos);
-  free(x);
-  if (rc || (rc = s->core_static_jac_p(t, qc, p, w, gc, dl))) return rc;
+  if (rc || (rc = s->core_static_jac_p(t, qc, p, w, gc, dl))) {
+    free(x);
+    return rc;
+  }
   memset(G, 0, sizeof(double) * (size_t)nq * (size_t)nf);
   for (int c = 0; c < nf; ++c) {
     double *col = G + (size_t)c * (size_t)nq;
@@ -114,5 +125,6 @@ int ttb_subsys_static_jac_p(const ttb_subsys *s, double t, const double *q, cons
                        col + ttb_subsys_first(s, pt->sub));
     }
   }
+  free(x);
   return 0;
 }
