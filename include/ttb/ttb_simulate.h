@@ -3,7 +3,9 @@
  * and study runs: update -> end time -> input coverage -> initial state
  * (static equilibrium or rest) -> modes check -> integration (or the
  * quasi-static response), with the output at every output time handed to a
- * sink (a ttb_recorder, a sweep's collector).
+ * sink (a ttb_recorder, a sweep's collector, the fitter's recorder of its
+ * output times, which integrates its sensitivity system through the fields
+ * system, initial, inputs_checked and times).
  *
  *   ttb_simulate_opts o;
  *   ttb_simulate_defaults(&o);
@@ -64,6 +66,25 @@ typedef struct ttb_simulate_opts {
      log line. Its
      non-zero return (err filled) is returned. */
   int (*ready)(void *ctx, const ttb_instance *in, const ttb_simulate_start *s, ttb_error *err);
+  /* The fitter's run (NULL, 0: a crossing of the instance's own system): */
+  const ttb_system *system; /* integrate this system (of in's model: its
+                               sensitivity system) instead of the instance's */
+  /* fills x0 (system->nx values) after the instance's equilibrium (in->x0,
+     zero from rest) and before the modes check, with the sink's ctx; NULL:
+     x0 is in->x0 (the system then of its size). Its non-zero return (err
+     filled) is returned. */
+  int (*initial)(void *ctx, ttb_instance *in, double t0, int from_rest, double *x0,
+                 ttb_error *err);
+  int inputs_checked;       /* the coverage checked by the caller (the fitter: at its
+                               start values and its result): not checked here */
+  const double *times;      /* ntimes ascending output times from 0 (not with
+                               quasi_static), integ's schedule as given otherwise:
+                               with integ.out_dt > 0 (they lie on its multiples) one
+                               integration to the last of them, a single time one
+                               output interval 0 .. the end time, else one
+                               integration from each time to the next (out_dt
+                               their interval; stats summed over them) */
+  long ntimes;
 } ttb_simulate_opts;
 
 /* integ of ttb_integrate_defaults, the model's duration, from the static
@@ -80,11 +101,12 @@ int ttb_end_time(const ttb_model *m, const double *p, double given, const char *
 /*
  * One crossing of in (its parameters and inputs set): ttb_instance_update,
  * the end time (ttb_end_time, stored in in->t_end), the inputs' coverage of
- * 0 .. t_end (ttb_instance_check_inputs), the initial state (the static
- * equilibrium at t = 0, or rest), the modes about it
- * (ttb_instance_check_modes: a fixed step beyond the method's stability
- * limit refused), o->ready, then the integration from t = 0 to t_end (or
- * the quasi-static response), sink(ctx, t, x, xdot) at every output time.
+ * 0 .. t_end (ttb_instance_check_inputs, unless o->inputs_checked), the
+ * initial state (the static equilibrium at t = 0, or rest; then o->initial),
+ * the modes about it (ttb_instance_check_modes: a fixed step beyond the
+ * method's stability limit refused), o->ready, then the integration of
+ * o->system (else the instance's) from t = 0 to t_end or at o->times (or the
+ * quasi-static response), sink(ctx, t, x, xdot) at every output time.
  * stats (may be NULL) as ttb_integrate fills it. 0, or the first failure's
  * status with err filled.
  */

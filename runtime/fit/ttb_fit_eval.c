@@ -9,6 +9,7 @@
 
 #include "ttb_parallel.h"
 #include "ttb_sens.h"
+#include "ttb_simulate.h"
 
 /* One run's outputs at its times: y[i ny + j], dy[(i ny + j) + k ny ... ] as
    dy[i ny nf + j + k ny]. */
@@ -20,16 +21,15 @@ typedef struct recorder {
   const ttb_fit_run *run;
   ttb_sens *s;
   run_out *o;
-  int ny, nf, nx;
+  int ny, nf;
   long next;
-  double tol, *X;
+  double tol;
 } recorder;
 
 static int record(void *ctx, double t, const double *X, const double *Xd, ttb_error *err) {
   recorder *c = ctx;
   const ttb_fit_run *run = c->run;
   int rc;
-  memcpy(c->X, X, sizeof(double) * (size_t)c->nx);
   if (c->next >= run->nt || run->t[c->next] > t + c->tol) return 0;
   if (run->t[c->next] < t - c->tol)
     return ttb_fail(err, TTB_EINVAL, "output time %.10g s was skipped (at t = %.10g s)",
@@ -40,15 +40,22 @@ static int record(void *ctx, double t, const double *X, const double *Xd, ttb_er
   return rc;
 }
 
+/* The sensitivity system's initial state (a ttb_simulate_opts.initial hook). */
+static int initial(void *ctx, ttb_instance *in, double t0, int from_rest, double *X0,
+                   ttb_error *err) {
+  (void)in;
+  return ttb_sens_initial_state(((recorder *)ctx)->s, t0, from_rest, X0, err);
+}
+
 /* Integrates run r at theta into o (y, dy allocated by the caller). */
 static int eval_run(const ttb_fit_problem *pb, int r, const double *theta, run_out *o,
                     ttb_error *err) {
   const ttb_model *m = pb->m;
   const ttb_fit_run *run = &pb->runs[r];
-  int *cols = malloc(sizeof(int) * (size_t)(pb->nf + 1)), k, j, rc, unstable;
-  double *p = malloc(sizeof(double) * (size_t)(m->np + 1)), *X0 = NULL, omega2_min;
+  int *cols = malloc(sizeof(int) * (size_t)(pb->nf + 1)), k, j, rc;
+  double *p = malloc(sizeof(double) * (size_t)(m->np + 1));
   ttb_sens *s = NULL;
-  ttb_integrate_opts io = pb->integ;
+  ttb_simulate_opts so;
   recorder c;
   long i;
   memset(&c, 0, sizeof c);
@@ -65,30 +72,20 @@ static int eval_run(const ttb_fit_problem *pb, int r, const double *theta, run_o
       (rc = ttb_fit_problem_attach(pb, r, ttb_sens_instance(s), err)) ||
       (rc = ttb_sens_set_params(s, p, o->dy != NULL, err)))
     goto done;
-  c.nx = ttb_sens_system(s)->nx;
-  if (!(X0 = malloc(sizeof(double) * 2 * (size_t)c.nx))) {
-    rc = ttb_fail(err, TTB_ENOMEM, "out of memory");
-    goto done;
-  }
-  if ((rc = ttb_sens_initial_state(s, 0.0, pb->from_rest, X0, err)) ||
-      (rc = ttb_instance_check_modes(ttb_sens_instance(s), 0.0, &io, &unstable, &omega2_min,
-                                     err)))
-    goto done; /* the sensitivities' system has the model's modes: rk4's limit holds */
-  c.run = run, c.s = s, c.o = o, c.ny = m->ny, c.nf = pb->nf, c.X = X0 + c.nx;
+  c.run = run, c.s = s, c.o = o, c.ny = m->ny, c.nf = pb->nf;
   c.tol = 1e-9 * run->t_end;
-  if (run->out_dt > 0.0 || run->nt == 1) {
-    double end = run->nt > 1 ? run->t[run->nt - 1] : run->t_end;
-    io.out_dt = run->nt > 1 ? run->out_dt : end;
-    rc = ttb_integrate(ttb_sens_system(s), 0.0, X0, end, &io, record, &c, NULL, err);
-  } else {
-    memcpy(c.X, X0, sizeof(double) * (size_t)c.nx);
-    for (i = 1; i < run->nt && !rc; i++) {
-      memcpy(X0, c.X, sizeof(double) * (size_t)c.nx);
-      io.out_dt = run->t[i] - run->t[i - 1];
-      rc = ttb_integrate(ttb_sens_system(s), run->t[i - 1], X0, run->t[i], &io, record, &c,
-                         NULL, err);
-    }
-  }
+  /* the end time and the inputs' coverage are the problem's, of its start
+     values; the sensitivities' system has the model's modes: rk4's limit holds */
+  ttb_simulate_defaults(&so);
+  so.integ = pb->integ;
+  so.integ.out_dt = run->out_dt;
+  so.t_end = run->t_end;
+  so.from_rest = pb->from_rest;
+  so.system = ttb_sens_system(s);
+  so.initial = initial;
+  so.inputs_checked = 1;
+  so.times = run->t, so.ntimes = run->nt;
+  rc = ttb_simulate(ttb_sens_instance(s), &so, record, &c, NULL, err);
   if (!rc && c.next != run->nt)
     rc = ttb_fail(err, TTB_EINVAL, "%ld of %ld output times reached", c.next, run->nt);
   if (rc) goto done;
@@ -112,7 +109,6 @@ done:
   ttb_sens_free(s);
   free(cols);
   free(p);
-  free(X0);
   return rc;
 }
 

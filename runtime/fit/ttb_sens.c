@@ -210,10 +210,8 @@ static int static_sensitivities(ttb_sens *s, double t0, double *X0, ttb_error *e
 }
 
 int ttb_sens_initial_state(ttb_sens *s, double t0, int from_rest, double *X0, ttb_error *err) {
-  int rc;
   memset(X0, 0, sizeof(double) * 2 * (size_t)s->nqa);
   if (from_rest) return 0;
-  if ((rc = ttb_instance_equilibrium(s->in, t0, err))) return rc;
   memcpy(s->x, s->in->x0, sizeof(double) * (size_t)s->m->nx);
   scatter(s, s->x, 0, X0);
   return s->with_sens ? static_sensitivities(s, t0, X0, err) : 0;

@@ -54,8 +54,10 @@ int ttb_sens_set_params(ttb_sens *s, const double *p, int with_sens, ttb_error *
    model's own (ttb_instance_system). */
 const ttb_system *ttb_sens_system(const ttb_sens *s);
 
-/* X0 of the system: the static equilibrium at t0 (or rest, sensitivities 0)
-   and, with sensitivities, its derivative as described above. */
+/* X0 of the system: the static equilibrium at t0 the instance holds (its x0
+   of ttb_instance_equilibrium, as ttb_simulate solves it before calling its
+   initial hook) or rest (sensitivities 0) and, with sensitivities, its
+   derivative as described above. */
 int ttb_sens_initial_state(ttb_sens *s, double t0, int from_rest, double *X0, ttb_error *err);
 
 /* y = outputs at (t, X) of the system, Xdot = its rhs there (as the

@@ -2,7 +2,7 @@
  * test_simulate.c: one crossing (ttb_simulate) on test_osc: the end-time rule
  * and its messages, the output schedule, the static equilibrium against the
  * closed form, the start from rest, the quasi-static response, the ready
- * hook; the one "did you mean" tail (ttb_did_you_mean) and the setter by
+ * hook, the output times given and the initial hook; the one "did you mean" tail (ttb_did_you_mean) and the setter by
  * index (ttb_instance_set_index).
  */
 #define _POSIX_C_SOURCE 200809L
@@ -129,6 +129,56 @@ static void test_crossing(void) {
   ttb_instance_free(in);
 }
 
+static int start_at_rest(void *ctx, ttb_instance *in, double t0, int from_rest, double *x0,
+                         ttb_error *err) {
+  outputs *o = ctx;
+  (void)in, (void)t0, (void)from_rest, (void)err;
+  o->ready++;
+  x0[0] = x0[1] = 0.0;
+  return 0;
+}
+
+/* Output times given: in segments between them, or one integration on a
+   uniform grid; the initial hook's state integrated. */
+static void test_times(void) {
+  static const double times[] = {0.0, 0.1, 0.25, 0.7};
+  ttb_instance *in = ttb_instance_new(&test_osc_model, NULL);
+  ttb_simulate_opts o;
+  ttb_integrate_stats st;
+  outputs out;
+  ttb_error err;
+  double x, v;
+  CHECK(in != NULL);
+  if (!in) return;
+  ttb_simulate_defaults(&o);
+  o.integ.method = ttb_rk4;
+  o.integ.dt = 1e-3;
+  o.t_end = 1.0;
+  o.times = times, o.ntimes = 4;
+  o.initial = start_at_rest;
+  o.inputs_checked = 1;
+  memset(&out, 0, sizeof out);
+  CHECK_INT(ttb_simulate(in, &o, sink, &out, &st, &err), 0);
+  CHECK_INT(out.ready, 1);
+  CHECK_NEAR(out.x0, 0.0, 0.0);
+  CHECK_NEAR(out.t, 0.7, 1e-12);
+  CHECK_INT(st.steps, 700);
+  test_osc_exact(in->p, 0.0, 0.0, 0.7, &x, &v);
+  CHECK_NEAR(out.x, x, 1e-8);
+  o.integ.out_dt = 0.35, o.ntimes = 1; /* a single time: to the end time */
+  memset(&out, 0, sizeof out);
+  CHECK_INT(ttb_simulate(in, &o, sink, &out, &st, &err), 0);
+  CHECK_INT(out.n, 2);
+  CHECK_NEAR(out.t, 1.0, 1e-12);
+  o.integ.out_dt = 0.05, o.ntimes = 2, o.initial = NULL; /* uniform: to the last time */
+  memset(&out, 0, sizeof out);
+  CHECK_INT(ttb_simulate(in, &o, sink, &out, &st, &err), 0);
+  CHECK_INT(out.n, 3);
+  CHECK_NEAR(out.x0, in->x0[0], 0.0);
+  CHECK_NEAR(out.t, 0.1, 1e-12);
+  ttb_instance_free(in);
+}
+
 static void test_names(void) {
   static const char *const names[] = {"omega", "zeta"};
   ttb_instance *in = ttb_instance_new(&test_osc_model, NULL);
@@ -151,6 +201,7 @@ static void test_names(void) {
 int main(void) {
   test_end_time();
   test_crossing();
+  test_times();
   test_names();
   return test_report("test_simulate");
 }

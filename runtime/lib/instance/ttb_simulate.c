@@ -1,5 +1,6 @@
 /* ttb_simulate.c: one crossing of an instance (the end-time rule, the checks
-   before the integration, the quasi-static response). */
+   before the integration, the quasi-static response, the integration at
+   given output times). */
 #include "ttb_simulate.h"
 
 #include <math.h>
@@ -38,6 +39,7 @@ int ttb_end_time(const ttb_model *m, const double *p, double given, const char *
 /* The output schedule of o's integration over 0 .. t_end into io. */
 static void schedule(const ttb_simulate_opts *o, double t_end, ttb_integrate_opts *io) {
   *io = o->integ;
+  if (o->times) return; /* the times are the schedule */
   if (io->out_dt == 0.0 && io->out_every == 0) {
     if (o->outputs <= 0)
       io->out_every = 1;
@@ -97,13 +99,54 @@ static int quasi_static(ttb_instance *in, const ttb_simulate_opts *o, const ttb_
   return rc;
 }
 
+/* A sink that keeps the state it is handed, the start of the next segment. */
+typedef struct segment {
+  ttb_output_fn sink;
+  void *ctx;
+  double *x;
+  int nx;
+} segment;
+
+static int keep(void *ctx, double t, const double *x, const double *xdot, ttb_error *err) {
+  segment *sg = ctx;
+  memcpy(sg->x, x, sizeof(double) * (size_t)sg->nx);
+  return sg->sink(sg->ctx, t, x, xdot, err);
+}
+
+/* sys from x0 (2 nx values: the state, then a scratch one) at o->times. */
+static int integrate_times(const ttb_system *sys, double *x0, double t_end,
+                           const ttb_simulate_opts *o, ttb_integrate_opts *io, ttb_output_fn sink,
+                           void *ctx, ttb_integrate_stats *stats, ttb_error *err) {
+  const double *t = o->times;
+  segment sg = {sink, ctx, x0 + sys->nx, sys->nx};
+  ttb_integrate_stats one;
+  long i;
+  int rc = 0;
+  if (o->ntimes == 1) io->out_dt = t_end;
+  if (io->out_dt > 0.0)
+    return ttb_integrate(sys, 0.0, x0, o->ntimes > 1 ? t[o->ntimes - 1] : t_end, io, sink, ctx,
+                         stats, err);
+  memset(stats, 0, sizeof *stats);
+  memcpy(sg.x, x0, sizeof(double) * (size_t)sys->nx);
+  for (i = 1; i < o->ntimes && !rc; i++) {
+    memcpy(x0, sg.x, sizeof(double) * (size_t)sys->nx);
+    io->out_dt = t[i] - t[i - 1];
+    rc = ttb_integrate(sys, t[i - 1], x0, t[i], io, keep, &sg, &one, err);
+    stats->steps += one.steps, stats->rejected += one.rejected, stats->nrhs += one.nrhs;
+    stats->njac += one.njac, stats->nsetup += one.nsetup, stats->t = one.t;
+    stats->err_est_max = fmax(stats->err_est_max, one.err_est_max);
+  }
+  return rc;
+}
+
 int ttb_simulate(ttb_instance *in, const ttb_simulate_opts *o, ttb_output_fn sink, void *ctx,
                  ttb_integrate_stats *stats, ttb_error *err) {
   ttb_simulate_start st;
   ttb_integrate_opts io;
   ttb_integrate_stats mine;
-  ttb_system sys;
-  double t_end;
+  ttb_system own = ttb_instance_system(in);
+  const ttb_system *sys = o->system ? o->system : &own;
+  double t_end, *x = NULL;
   int rc;
   if (o->quasi_static && o->from_rest)
     return ttb_fail(err, TTB_EINVAL, "a quasi-static response is a sequence of static "
@@ -113,17 +156,28 @@ int ttb_simulate(ttb_instance *in, const ttb_simulate_opts *o, ttb_output_fn sin
       (rc = ttb_end_time(in->model, in->p, o->t_end, o->t_end_hint, &t_end, err)))
     return rc;
   in->t_end = t_end;
-  if ((rc = ttb_instance_check_inputs(in, 0.0, t_end, err))) return rc;
+  if (!o->inputs_checked && (rc = ttb_instance_check_inputs(in, 0.0, t_end, err))) return rc;
   schedule(o, t_end, &io);
+  if ((o->initial || o->times) && !(x = calloc(2 * (size_t)sys->nx + 1, sizeof *x)))
+    return ttb_fail(err, TTB_ENOMEM, "out of memory for model %s", in->model->name);
   if (o->from_rest)
     memset(in->x0, 0, sizeof(double) * (size_t)in->model->nx);
   else if ((rc = ttb_instance_equilibrium(in, 0.0, err)))
-    return rc;
-  if ((rc = ttb_instance_check_modes(in, 0.0, &io, &st.unstable, &st.omega2_min, err))) return rc;
+    goto done;
+  if (x && !o->initial) memcpy(x, in->x0, sizeof(double) * (size_t)sys->nx);
+  if ((o->initial && (rc = o->initial(ctx, in, 0.0, o->from_rest, x, err))) ||
+      (rc = ttb_instance_check_modes(in, 0.0, &io, &st.unstable, &st.omega2_min, err)))
+    goto done;
   st.t_end = t_end;
   st.integ = &io;
-  if (o->ready && (rc = o->ready(ctx, in, &st, err))) return rc;
-  if (o->quasi_static) return quasi_static(in, o, &io, sink, ctx, stats, err);
-  sys = ttb_instance_system(in);
-  return ttb_integrate(&sys, 0.0, in->x0, t_end, &io, sink, ctx, stats, err);
+  if (o->ready && (rc = o->ready(ctx, in, &st, err))) goto done;
+  if (o->quasi_static)
+    rc = quasi_static(in, o, &io, sink, ctx, stats, err);
+  else if (o->times)
+    rc = integrate_times(sys, x, t_end, o, &io, sink, ctx, stats, err);
+  else
+    rc = ttb_integrate(sys, 0.0, x ? x : in->x0, t_end, &io, sink, ctx, stats, err);
+done:
+  free(x);
+  return rc;
 }
