@@ -234,7 +234,7 @@ static void spend(lua_State *L, double cost, const char *name) {
   char msg[300];
   if (b->left <= 0) raise_at_caller(L, "the file ran out of its instruction budget (an endless loop?)");
   if (cost < 0) cost = 0; /* e.g. a __len below zero: the function refuses or does nothing */
-  if (!(cost < (double)b->left)) {
+  if (!(cost <= (double)b->left)) { /* (what is left exactly is spent: the next step runs out) */
     b->left = 0;
     snprintf(msg, sizeof msg, "%s would take up to %.3g steps, beyond what is left of the file's "
              "instruction budget (a pattern with many repetitions, a range without bound?)", name, cost);
