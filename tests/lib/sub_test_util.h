@@ -2,12 +2,14 @@
  * sub_test_util.h: what the substructure tests (test_substructure.c,
  * test_track2.c) share: a substructure built or refused, its assembled work
  * array, a block as a dense matrix, the static solution by a dense LU, a DOF
- * by name, a reproducible random number, the mass a deck's supports hold.
+ * by name, a reproducible random number, the mass a deck's supports hold,
+ * the dampers-alone check of C.
  * Include after test_util.h (the checks count there).
  */
 #ifndef SUB_TEST_UTIL_H
 #define SUB_TEST_UTIL_H
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,6 +90,30 @@ static double held_deck_mass(const ttb_sub_deck *d, double mu, double l_s, doubl
     if (i < ns - 1) held += mu * (fmin(above, sup[i + 1]) - sup[i]) / 2;
   }
   return held;
+}
+
+/* The dampers alone, each tau times its spring (no bending, no Rayleigh
+   damping on the rail or the first ndeck decks of pr): C = tau K entry by
+   entry, to rounding. */
+static void check_dampers_alone(const ttb_sub *sub, ttb_sub_props pr, int ndeck, double tau) {
+  const ttb_sparsity *sp = ttb_sub_pattern(sub);
+  double *w, worst = 0;
+  int k, p;
+  pr.EI = 0, pr.a = pr.b = 0;
+  pr.c_p = tau * pr.k_p, pr.c_b = tau * pr.k_b, pr.c_f = tau * pr.k_f, pr.c_w = tau * pr.k_w;
+  for (k = 0; k < ndeck; k++) {
+    pr.deck[k].EI = 0, pr.deck[k].a = pr.deck[k].b = 0;
+    pr.deck[k].c_d = tau * pr.deck[k].k_d;
+  }
+  if (!(w = assemble(sub, &pr))) return;
+  for (p = 0; p < sp->colind[ttb_sub_ndof(sub)]; p++) {
+    const double K = w[ttb_sub_w_offset(sub, TTB_SUB_K) + p];
+    const double C = w[ttb_sub_w_offset(sub, TTB_SUB_C) + p];
+    worst = fmax(worst, fabs(C - tau * K) / (tau * fabs(K) + 1e-300));
+  }
+  fprintf(stderr, "dampers: C = tau K entrywise to %.2e relative\n", worst);
+  CHECK(worst < 1e-14);
+  free(w);
 }
 
 static void refused(const ttb_sub_spec *s, const char *message) {

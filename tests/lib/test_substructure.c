@@ -463,24 +463,7 @@ static void test_damping(void) {
   fprintf(stderr, "Rayleigh: C = a M + b K entrywise to %.2e relative\n", worst);
   CHECK(worst < 1e-14);
   free(w);
-  /* the dampers alone, each tau times its spring (no bending: EI = 0) */
-  pr = track_props();
-  pr.EI = 0, pr.a = pr.b = 0;
-  pr.c_p = tau * pr.k_p, pr.c_b = tau * pr.k_b, pr.c_f = tau * pr.k_f, pr.c_w = tau * pr.k_w;
-  for (k = 0; k < 3; k++) {
-    pr.deck[k].EI = 0, pr.deck[k].a = pr.deck[k].b = 0;
-    pr.deck[k].c_d = tau * pr.deck[k].k_d;
-  }
-  w = assemble(sub, &pr);
-  worst = 0;
-  for (p = 0; p < sp->colind[n]; p++) {
-    const double K = w[ttb_sub_w_offset(sub, TTB_SUB_K) + p];
-    const double C = w[ttb_sub_w_offset(sub, TTB_SUB_C) + p];
-    worst = fmax(worst, fabs(C - tau * K) / (tau * fabs(K) + 1e-300));
-  }
-  fprintf(stderr, "dampers: C = tau K entrywise to %.2e relative\n", worst);
-  CHECK(worst < 1e-14);
-  free(w);
+  check_dampers_alone(sub, track_props(), 3, tau);
   ttb_sub_free(sub);
 }
 
