@@ -42,9 +42,16 @@ struct ttb_lowrank {
   long *stamp, clock, unit_solves;
 };
 
+/* The slots of kept unit solves: 3/2 max_rank. */
+static size_t slots(int max_rank) { return (size_t)max_rank + (size_t)max_rank / 2; }
+
+double ttb_lowrank_kept_bytes(int n, int max_rank) {
+  return (double)slots(max_rank) * (double)n * sizeof(double);
+}
+
 int ttb_lowrank_create(ttb_lowrank **out, ttb_klu *klu, int n, int max_rank) {
   ttb_lowrank *lr = calloc(1, sizeof *lr);
-  const size_t k = (size_t)max_rank, nn = (size_t)n, ns = k + k / 2;
+  const size_t k = (size_t)max_rank, nn = (size_t)n, ns = slots(max_rank);
   *out = NULL;
   if (!lr) return TTB_ENOMEM;
   lr->klu = klu, lr->n = n;

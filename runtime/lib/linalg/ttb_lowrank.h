@@ -29,6 +29,10 @@ typedef struct ttb_lowrank ttb_lowrank;
    of at most max_rank rows and columns: 0 or TTB_ENOMEM. */
 int ttb_lowrank_create(ttb_lowrank **lr, ttb_klu *klu, int n, int max_rank);
 
+/* The bytes ttb_lowrank_create reserves for its kept unit solves (its
+   3/2 max_rank columns of n), the bulk of its memory. */
+double ttb_lowrank_kept_bytes(int n, int max_rank);
+
 /* A0 = A = a (entries in klu's pattern's order), factorised: ttb_klu_factor's
    returns. */
 int ttb_lowrank_reference(ttb_lowrank *lr, const double *a, double rtol, int *singular_col);

@@ -123,8 +123,8 @@ typedef char aa_depth_is_4[AA_DEPTH == 4 ? 1 : -1];
 #define PIVOT_RTOL 1e-12 /* J's pivot test (ttb_klu.h) */
 #define LOWRANK_MIN_NQ 200 /* from this size J is solved as a low-rank change of a kept one */
 #define LOWRANK_RANK 128   /* ... changing in at most this many rows and columns (and nq / 4) */
-#define LOWRANK_MAX_BYTES (256.0 * 1024 * 1024) /* ... while its kept unit solves, 3/2 rank
-                                                   columns of nq, take at most this */
+#define LOWRANK_MAX_BYTES (256.0 * 1024 * 1024) /* ... while its kept unit solves
+                                                   (ttb_lowrank_kept_bytes) take at most this */
 #define LOWRANK_MISSES 2   /* ... until this many Jacobians in a row changed in more */
 #define STEP_RTOL 1e-3   /* a step that changed by more than this refactorises (not the
                             rounding of t_n + h, which moves h by ~1e-16 a step) */
@@ -201,11 +201,14 @@ static void free_state(newmark *m) {
   free(m);
 }
 
+/* The most rows and columns a low-rank change of an nq x nq J may have. */
+static int lowrank_rank(int nq) { return nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK; }
+
 /* The low-rank solve's state, for a system of njv Jacobian entries. */
 static int lowrank_begin(newmark *m, int njv) {
   const int nq = m->nq, nj = m->colptr[nq];
   int j, k;
-  if (ttb_lowrank_create(&m->lr, m->klu, nq, nq / 4 < LOWRANK_RANK ? nq / 4 : LOWRANK_RANK))
+  if (ttb_lowrank_create(&m->lr, m->klu, nq, lowrank_rank(nq)))
     return TTB_ENOMEM;
   m->jv_ref = malloc(sizeof(double) * 2 * ((size_t)njv + 1));
   m->jcol = malloc(sizeof(int) * ((size_t)nj + 2 * (size_t)njv + 1));
@@ -301,7 +304,7 @@ static int nm_begin(ttb_eval *e, const ttb_integrate_opts *o, ttb_error *err) {
                     rc == TTB_ENOMEM ? ": out of memory" : "");
   }
   if (nq >= LOWRANK_MIN_NQ && o->linear_solver == TTB_LINEAR_AUTO &&
-      1.5 * LOWRANK_RANK * sizeof(double) * (double)nq <= LOWRANK_MAX_BYTES &&
+      ttb_lowrank_kept_bytes(nq, lowrank_rank(nq)) <= LOWRANK_MAX_BYTES &&
       (rc = lowrank_begin(m, njv))) {
     free_state(m);
     return ttb_fail(err, rc, "%s: out of memory for method %s", label, o->method->name);
